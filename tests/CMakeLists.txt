@@ -1,0 +1,5 @@
+include(GoogleTest)
+add_subdirectory(unit)
+if(TRAJBENCH_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
