@@ -13,8 +13,8 @@ function(trajbench_module name)
 endfunction()
 
 # trajbench_unit_tests(MODULE DEPS dep...)
-# One GoogleTest program per *_test.cc of the calling directory, each registered with CTest
-# (label `unit` and the module name). Tests run with the repository root as working directory so
+# One GoogleTest program per *_test.cc of the calling directory, each registered with CTest under
+# the name `<MODULE>.<Suite>.<Test>` with label `unit`. Tests run with the repository root as working directory so
 # that they can find ../shared/data.
 function(trajbench_unit_tests module)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
@@ -28,7 +28,7 @@ function(trajbench_unit_tests module)
     gtest_discover_tests(${target}
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
       TEST_PREFIX "${module}."
-      PROPERTIES LABELS "unit;${module}"
+      PROPERTIES LABELS unit
       DISCOVERY_MODE PRE_TEST)
   endforeach()
 endfunction()

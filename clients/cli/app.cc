@@ -3,19 +3,25 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "clients/cli/demo_command.h"
+#include "clients/cli/poly_fit_command.h"
+
 namespace trajbench::cli {
 
 int RunApp(int argc, char** argv) {
   CLI::App app{"trajbench: benchmark for traffic-scene prediction"};
   app.require_subcommand(1);
+  int exit_code = 0;
   CLI::App* version = app.add_subcommand("version", "Print the trajbench version");
   version->callback([] { std::cout << "trajbench " << TRAJBENCH_VERSION << "\n"; });
+  AddPolyCommand(app, exit_code);
+  AddDemoCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  return 0;
+  return exit_code;
 }
 
 }  // namespace trajbench::cli

@@ -1,0 +1,212 @@
+#include "datasets/poly/control_point_tracker.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <cmath>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_cat.h"
+#include "datasets/poly/bernstein.h"
+
+namespace trajbench::poly {
+namespace {
+
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+using StateMatrix = Eigen::Matrix<double, 6, 2, Eigen::RowMajor>;
+
+Vector6 Basis(double tau) {
+  static constexpr std::array<double, 6> kBinomial = {1, 5, 10, 10, 5, 1};
+  Vector6 phi;
+  for (int n = 0; n <= kTrackerDegree; ++n) {
+    double value = kBinomial[n];
+    for (int i = 0; i < n; ++i) value *= tau;
+    for (int i = n; i < kTrackerDegree; ++i) value *= 1.0 - tau;
+    phi(n) = value;
+  }
+  return phi;
+}
+
+// (A (x) I_2) for a 6 x 6 A acting on the interleaved state.
+TrackerCovariance KroneckerI2(const Matrix6& a) {
+  TrackerCovariance k = TrackerCovariance::Zero();
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      k(2 * i, 2 * j) = a(i, j);
+      k(2 * i + 1, 2 * j + 1) = a(i, j);
+    }
+  }
+  return k;
+}
+
+// Kalman update with the first `Rows` rows of the (position, velocity) observation.
+template <int Rows>
+void KalmanUpdate(const Eigen::Matrix<double, 2, 6>& observe, const TrackerObservation& observation,
+                  TrackerState& state, TrackerCovariance& covariance) {
+  Eigen::Matrix<double, Rows, 12> h = Eigen::Matrix<double, Rows, 12>::Zero();
+  Eigen::Matrix<double, Rows, 1> z;
+  for (int block = 0; block < Rows / 2; ++block) {
+    for (int n = 0; n < 6; ++n) {
+      h(2 * block, 2 * n) = observe(block, n);
+      h(2 * block + 1, 2 * n + 1) = observe(block, n);
+    }
+  }
+  z.template head<2>() = observation.position;
+  if constexpr (Rows == 4) z.template tail<2>() = observation.velocity;
+  const Eigen::Matrix<double, 12, Rows> ph = covariance * h.transpose();
+  const Eigen::Matrix<double, Rows, Rows> s =
+      h * ph + observation.covariance.template topLeftCorner<Rows, Rows>();
+  const Eigen::Matrix<double, Rows, 12> gain_t = s.ldlt().solve(ph.transpose());
+  state += gain_t.transpose() * (z - h * state);
+  covariance -= gain_t.transpose() * (h * covariance);
+  covariance = 0.5 * (covariance + covariance.transpose()).eval();
+}
+
+absl::Status CheckObservation(const TrackerObservation& observation, size_t index) {
+  if (!std::isfinite(observation.time)) {
+    return absl::InvalidArgumentError(absl::StrCat("step ", index, ": non-finite time"));
+  }
+  if (!observation.valid) return absl::OkStatus();
+  if (!observation.position.allFinite() ||
+      (observation.has_velocity && !observation.velocity.allFinite()) ||
+      !observation.covariance.allFinite()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("step ", index, ": non-finite position, velocity or covariance"));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+TrackerCovariance DefaultTrackerInitialCovariance(double window) {
+  constexpr double kSigmaPosition = 3.0;
+  constexpr double kSigmaVelocity = 30.0;
+  constexpr double kSigmaAcceleration = 10.0;
+  constexpr double kJitter = 10.0;
+  const int n_max = kTrackerDegree;
+  // Control points of the error curves e(tau) for t - t_1 = -window (1 - tau): a constant offset,
+  // the velocity term -window (1 - tau) and the acceleration term window^2 (1 - tau)^2 / 2, whose
+  // Bernstein coefficients are 1, -window (N - n) / N and window^2 C(N - n, 2) / (2 C(N, 2)).
+  Vector6 offset = Vector6::Ones();
+  Vector6 velocity;
+  Vector6 acceleration;
+  for (int n = 0; n <= n_max; ++n) {
+    velocity(n) = -window * (n_max - n) / n_max;
+    acceleration(n) = 0.5 * window * window * Binomial(n_max - n, 2) / Binomial(n_max, 2);
+  }
+  const Matrix6 per_axis =
+      kSigmaPosition * kSigmaPosition * offset * offset.transpose() +
+      kSigmaVelocity * kSigmaVelocity * velocity * velocity.transpose() +
+      kSigmaAcceleration * kSigmaAcceleration * acceleration * acceleration.transpose() +
+      kJitter * Matrix6::Identity();
+  return KroneckerI2(per_axis);
+}
+
+ControlPointTracker::ControlPointTracker(const ControlPointTrackerOptions& options)
+    : options_(options) {
+  observe_.row(0) = BernsteinBasis(kTrackerDegree, 1.0).transpose();
+  observe_.row(1) = BernsteinBasisDerivative(kTrackerDegree, 1.0, 1).transpose() / options.window;
+  Matrix6 q = Matrix6::Zero();
+  for (int n = 0; n < 6; ++n) q(n, n) = options.process_noise[n];
+  process_noise_ = KroneckerI2(q);
+}
+
+void ControlPointTracker::Step(const TrackerObservation& observation) {
+  if (initialized_ && observation.time - last_update_time_ >= options_.window) {
+    initialized_ = false;
+  }
+  if (!initialized_) {
+    if (observation.valid) {
+      Initialize(observation);
+      Update(observation);
+    }
+    return;
+  }
+  Predict(observation.time - time_);
+  time_ = observation.time;
+  if (observation.valid) Update(observation);
+}
+
+BernsteinCurve ControlPointTracker::Curve() const {
+  ControlPoints points = Eigen::Map<const StateMatrix>(state_.data());
+  return BernsteinCurve(std::move(points), time_ - options_.window, time_);
+}
+
+void ControlPointTracker::Initialize(const TrackerObservation& observation) {
+  const Eigen::Vector2d velocity =
+      observation.has_velocity ? observation.velocity : Eigen::Vector2d::Zero();
+  Eigen::Map<StateMatrix> points(state_.data());
+  for (int n = 0; n <= kTrackerDegree; ++n) {
+    const double before = options_.window * (kTrackerDegree - n) / kTrackerDegree;
+    points.row(n) = (observation.position - before * velocity).transpose();
+  }
+  covariance_ = options_.initial_covariance;
+  time_ = observation.time;
+  initialized_ = true;
+}
+
+void ControlPointTracker::Predict(double dt) {
+  const Matrix6& transition = Transition(dt);
+  Eigen::Map<StateMatrix> points(state_.data());
+  // The zero-mean prior Sigma_P is about the shape of the new curve, not its place: shift the
+  // curve so that the new window's start point is the origin, transition, and shift back.
+  const Eigen::RowVector2d anchor = Basis(dt / options_.window).transpose() * points;
+  points = (transition * (points.rowwise() - anchor)).eval();
+  points.rowwise() += anchor;
+  const TrackerCovariance full = KroneckerI2(transition);
+  // The process noise enters before the re-parametrisation: F (P + Q) F^T.
+  covariance_ = full * (covariance_ + process_noise_) * full.transpose();
+}
+
+void ControlPointTracker::Update(const TrackerObservation& observation) {
+  if (observation.has_velocity) {
+    KalmanUpdate<4>(observe_, observation, state_, covariance_);
+  } else {
+    KalmanUpdate<2>(observe_, observation, state_, covariance_);
+  }
+  last_update_time_ = observation.time;
+}
+
+const Eigen::Matrix<double, 6, 6>& ControlPointTracker::Transition(double dt) {
+  if (dt == cached_dt_) return cached_transition_;
+  const double shift = dt / options_.window;
+  Matrix6 old_grid;
+  Matrix6 new_grid;
+  for (int n = 0; n <= kTrackerDegree; ++n) {
+    const double tau = n * (1.0 - shift) / kTrackerDegree;
+    new_grid.row(n) = Basis(tau).transpose();
+    old_grid.row(n) = Basis(tau + shift).transpose();
+  }
+  const Matrix6 normal = new_grid.transpose() * new_grid + Matrix6::Identity() / options_.sigma_p;
+  cached_transition_ = normal.ldlt().solve(new_grid.transpose() * old_grid);
+  cached_dt_ = dt;
+  return cached_transition_;
+}
+
+absl::StatusOr<TrackedHistory> TrackHistory(const std::vector<TrackerObservation>& observations,
+                                            const ControlPointTrackerOptions& options) {
+  if (!(options.window > 0) || !std::isfinite(options.window)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("tracker window ", options.window, " s is not positive"));
+  }
+  for (size_t i = 0; i < observations.size(); ++i) {
+    if (absl::Status status = CheckObservation(observations[i], i); !status.ok()) return status;
+    if (i > 0 && !(observations[i].time > observations[i - 1].time)) {
+      return absl::InvalidArgumentError(absl::StrCat("step ", i, ": time ", observations[i].time,
+                                                     " does not follow ",
+                                                     observations[i - 1].time));
+    }
+  }
+  ControlPointTracker tracker(options);
+  int updates = 0;
+  for (const TrackerObservation& observation : observations) {
+    tracker.Step(observation);
+    if (observation.valid) ++updates;
+  }
+  if (!tracker.initialized()) {
+    return absl::InvalidArgumentError("no valid observation within the last tracking window");
+  }
+  return TrackedHistory{tracker.Curve(), tracker.covariance(), updates};
+}
+
+}  // namespace trajbench::poly
