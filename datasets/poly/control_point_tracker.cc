@@ -13,7 +13,7 @@ namespace {
 
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
-using StateMatrix = Eigen::Matrix<double, 6, 2, Eigen::RowMajor>;
+using StateMatrix = Eigen::Matrix<double, 6, 2>;  // column-major: [x_0..x_5, y_0..y_5]
 
 Vector6 Basis(double tau) {
   static constexpr std::array<double, 6> kBinomial = {1, 5, 10, 10, 5, 1};
@@ -27,38 +27,47 @@ Vector6 Basis(double tau) {
   return phi;
 }
 
-// (A (x) I_2) for a 6 x 6 A acting on the interleaved state.
-TrackerCovariance KroneckerI2(const Matrix6& a) {
+// A (x) I_2 in the blocked layout: the same 6 x 6 matrix for the x and the y block.
+TrackerCovariance BlockDiagonal(const Matrix6& a) {
   TrackerCovariance k = TrackerCovariance::Zero();
-  for (int i = 0; i < 6; ++i) {
-    for (int j = 0; j < 6; ++j) {
-      k(2 * i, 2 * j) = a(i, j);
-      k(2 * i + 1, 2 * j + 1) = a(i, j);
-    }
-  }
+  k.topLeftCorner<6, 6>() = a;
+  k.bottomRightCorner<6, 6>() = a;
   return k;
 }
 
-// Kalman update with the first `Rows` rows of the (position, velocity) observation.
+// The observation reads only the last two control points of each block: phi(1) = e_5 and
+// phi'(1) = 5 (e_5 - e_4). Their indices in the blocked state.
+constexpr std::array<int, 4> kObserved = {4, 5, 10, 11};
+
+// Kalman update with the first `Rows` rows of the (position, velocity) observation, using only the
+// four observed state columns (H P H^T and P H^T without the zero columns of H).
 template <int Rows>
 void KalmanUpdate(const Eigen::Matrix<double, 2, 6>& observe, const TrackerObservation& observation,
                   TrackerState& state, TrackerCovariance& covariance) {
-  Eigen::Matrix<double, Rows, 12> h = Eigen::Matrix<double, Rows, 12>::Zero();
-  Eigen::Matrix<double, Rows, 1> z;
+  // h maps (x_4, x_5, y_4, y_5) to (px, py[, vx, vy]).
+  Eigen::Matrix<double, Rows, 4> h = Eigen::Matrix<double, Rows, 4>::Zero();
   for (int block = 0; block < Rows / 2; ++block) {
-    for (int n = 0; n < 6; ++n) {
-      h(2 * block, 2 * n) = observe(block, n);
-      h(2 * block + 1, 2 * n + 1) = observe(block, n);
-    }
+    h.template block<1, 2>(2 * block, 0) = observe.row(block).template tail<2>();
+    h.template block<1, 2>(2 * block + 1, 2) = observe.row(block).template tail<2>();
   }
+  Eigen::Matrix<double, 12, 4> p_observed;
+  Eigen::Vector4d x_observed;
+  for (int k = 0; k < 4; ++k) {
+    p_observed.col(k) = covariance.col(kObserved[k]);
+    x_observed(k) = state(kObserved[k]);
+  }
+  Eigen::Matrix<double, 4, 4> p_oo;
+  for (int k = 0; k < 4; ++k) p_oo.row(k) = p_observed.row(kObserved[k]);
+  Eigen::Matrix<double, Rows, 1> z;
   z.template head<2>() = observation.position;
   if constexpr (Rows == 4) z.template tail<2>() = observation.velocity;
-  const Eigen::Matrix<double, 12, Rows> ph = covariance * h.transpose();
+  const Eigen::Matrix<double, 12, Rows> ph = p_observed * h.transpose();
   const Eigen::Matrix<double, Rows, Rows> s =
-      h * ph + observation.covariance.template topLeftCorner<Rows, Rows>();
-  const Eigen::Matrix<double, Rows, 12> gain_t = s.ldlt().solve(ph.transpose());
-  state += gain_t.transpose() * (z - h * state);
-  covariance -= gain_t.transpose() * (h * covariance);
+      h * p_oo * h.transpose() + observation.covariance.template topLeftCorner<Rows, Rows>();
+  const Eigen::Matrix<double, 12, Rows> gain = ph * s.inverse();
+  state += gain * (z - h * x_observed);
+  covariance.noalias() -= gain * ph.transpose();
+  // Keep P exactly symmetric: round-off asymmetry grows over hundreds of steps otherwise.
   covariance = 0.5 * (covariance + covariance.transpose()).eval();
 }
 
@@ -99,7 +108,7 @@ TrackerCovariance DefaultTrackerInitialCovariance(double window) {
       kSigmaVelocity * kSigmaVelocity * velocity * velocity.transpose() +
       kSigmaAcceleration * kSigmaAcceleration * acceleration * acceleration.transpose() +
       kJitter * Matrix6::Identity();
-  return KroneckerI2(per_axis);
+  return BlockDiagonal(per_axis);
 }
 
 ControlPointTracker::ControlPointTracker(const ControlPointTrackerOptions& options)
@@ -108,7 +117,7 @@ ControlPointTracker::ControlPointTracker(const ControlPointTrackerOptions& optio
   observe_.row(1) = BernsteinBasisDerivative(kTrackerDegree, 1.0, 1).transpose() / options.window;
   Matrix6 q = Matrix6::Zero();
   for (int n = 0; n < 6; ++n) q(n, n) = options.process_noise[n];
-  process_noise_ = KroneckerI2(q);
+  process_noise_ = BlockDiagonal(q);
 }
 
 void ControlPointTracker::Step(const TrackerObservation& observation) {
@@ -153,9 +162,15 @@ void ControlPointTracker::Predict(double dt) {
   const Eigen::RowVector2d anchor = Basis(dt / options_.window).transpose() * points;
   points = (transition * (points.rowwise() - anchor)).eval();
   points.rowwise() += anchor;
-  const TrackerCovariance full = KroneckerI2(transition);
-  // The process noise enters before the re-parametrisation: F (P + Q) F^T.
-  covariance_ = full * (covariance_ + process_noise_) * full.transpose();
+  // The process noise enters before the re-parametrisation: F (P + Q) F^T, block by block.
+  covariance_ += process_noise_;
+  const Matrix6 xx = transition * covariance_.topLeftCorner<6, 6>() * transition.transpose();
+  const Matrix6 xy = transition * covariance_.topRightCorner<6, 6>() * transition.transpose();
+  const Matrix6 yy = transition * covariance_.bottomRightCorner<6, 6>() * transition.transpose();
+  covariance_.topLeftCorner<6, 6>() = xx;
+  covariance_.topRightCorner<6, 6>() = xy;
+  covariance_.bottomLeftCorner<6, 6>() = xy.transpose();
+  covariance_.bottomRightCorner<6, 6>() = yy;
 }
 
 void ControlPointTracker::Update(const TrackerObservation& observation) {

@@ -1,6 +1,7 @@
 // The control-point Kalman tracker of thesis 4.4.1 (after Reichardt 2022): the state is the six
-// control points of a degree-5 Bernstein curve covering the last `window` seconds (5 s), ordered
-// x = [w_0; ...; w_5] with w_n = (x, y).
+// control points of a degree-5 Bernstein curve covering the last `window` seconds (5 s). State and
+// covariance are stored blocked, [x_0..x_5, y_0..y_5] (the thesis' interleaved ordering
+// [w_0; ...; w_5] permuted), so that every "(x) I_2" of the thesis acts on two 6 x 6 blocks.
 //
 // - Transition over dt: tau grids tau_t,n = n (1 - dt / window) / 5 and tau_t+1,n = tau_t,n +
 //   dt / window; with A_t, A_t+1 the matrices whose rows are phi^T at those grids,
