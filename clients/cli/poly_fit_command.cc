@@ -11,6 +11,7 @@
 #include "datasets/poly/bernstein.h"
 #include "datasets/poly/control_point_tracker.h"
 #include "datasets/poly/fit_error.h"
+#include "datasets/poly/tls_fit.h"
 #include "datasets/poly/tracking_noise.h"
 #include "datasets/poly/trajectory_fit.h"
 #include "datasets/poly/trajectory_prior.h"
@@ -72,6 +73,19 @@ absl::StatusOr<FitOutcome> FitTrack(const CsvTrajectory& trajectory, const PolyF
   return FitOutcome{tracked->curve, trajectory.times};
 }
 
+// Total least squares finds its own tau per point; the curve is then laid over [t0, t1] with
+// t = t0 + tau (t1 - t0), and each sample is compared with the curve at its own tau.
+absl::StatusOr<FitOutcome> FitTls(const CsvTrajectory& trajectory, const PolyFitRequest& request,
+                                  double t0, double t1) {
+  poly::TlsFitOptions options;
+  options.degree = request.degree;
+  absl::StatusOr<poly::TlsFitResult> fit =
+      poly::FitTotalLeastSquares(trajectory.positions, options);
+  if (!fit.ok()) return fit.status();
+  return FitOutcome{BernsteinCurve(fit->curve.control_points(), t0, t1),
+                    (t0 + fit->taus.array() * (t1 - t0)).matrix()};
+}
+
 absl::StatusOr<FitOutcome> Fit(const CsvTrajectory& trajectory, const PolyFitRequest& request,
                                double t0, double t1) {
   if (request.method == "ls") {
@@ -81,6 +95,7 @@ absl::StatusOr<FitOutcome> Fit(const CsvTrajectory& trajectory, const PolyFitReq
     return FitOutcome{*curve, trajectory.times};
   }
   if (request.method == "bayes") return FitBayes(trajectory, request, t0, t1);
+  if (request.method == "tls") return FitTls(trajectory, request, t0, t1);
   if (request.method == "track") return FitTrack(trajectory, request, t0, t1);
   return absl::InvalidArgumentError(
       absl::StrCat("unknown --method '", request.method, "' (expected ls, bayes, tls or track)"));

@@ -16,7 +16,8 @@ struct PolyFitRequest {
   // ls: least squares at tau = (t - t0) / (t1 - t0).
   // bayes: Bayesian regression, first control point fixed at the first sample, the kinematic
   //        prior of trajectory_prior.h and isotropic noise `sigma`.
-  // tls: total least squares (geometry only: the times set the interval, not tau).
+  // tls: total least squares of the path (geometry only: each point gets its own tau, and the
+  //      curve is laid over [t0, t1] linearly in tau, so its derivatives assume tau ~ t).
   // track: the control-point Kalman tracker (degree 5 only) with its window set to t1 - t0.
   std::string method = "ls";
   int degree = 5;
