@@ -11,32 +11,13 @@
 #include <numbers>
 #include <vector>
 
+#include "tests/unit/poly/rts_test_track.h"
+
 namespace trajbench::poly {
 namespace {
 
 using scene::AgentType;
 using ::testing::HasSubstr;
-
-// A track owned by the test; view() gives the RtsObservations over it.
-struct Track {
-  std::vector<double> timestamps;
-  std::vector<Eigen::Vector2d> positions;
-  std::vector<Eigen::Vector2d> velocities;
-  std::unique_ptr<bool[]> valid;  // std::vector<bool> is not contiguous
-  std::size_t valid_size = 0;
-
-  void MarkInvalid(std::size_t step) {
-    if (valid == nullptr) {
-      valid_size = timestamps.size();
-      valid = std::make_unique<bool[]>(valid_size);
-      for (std::size_t i = 0; i < valid_size; ++i) valid[i] = true;
-    }
-    valid[step] = false;
-  }
-  RtsObservations view() const {
-    return {timestamps, positions, velocities, std::span<const bool>(valid.get(), valid_size)};
-  }
-};
 
 // count samples at 10 Hz of the motion position(t), velocity(t).
 Track Sample(int count, const std::function<Eigen::Vector2d(double)>& position,

@@ -12,6 +12,8 @@
 #include <random>
 #include <vector>
 
+#include "tests/unit/poly/rts_test_track.h"
+
 namespace trajbench::poly {
 namespace {
 
@@ -19,28 +21,6 @@ using ::testing::HasSubstr;
 
 // Thesis table, A2 / WO non-ego: diag(0.01, 0.01, 1, 1) (variances).
 const Eigen::Vector4d kNonEgoVariances(0.01, 0.01, 1.0, 1.0);
-
-// A track owned by the test; view() gives the RtsObservations over it.
-struct Track {
-  std::vector<double> timestamps;
-  std::vector<Eigen::Vector2d> positions;
-  std::vector<Eigen::Vector2d> velocities;
-  std::unique_ptr<bool[]> valid;  // std::vector<bool> is not contiguous
-  std::size_t valid_size = 0;
-
-  void MarkInvalid(std::size_t step) {
-    if (valid == nullptr) {
-      valid_size = timestamps.size();
-      valid = std::make_unique<bool[]>(valid_size);
-      for (std::size_t i = 0; i < valid_size; ++i) valid[i] = true;
-    }
-    valid[step] = false;
-  }
-  RtsObservations view() const {
-    return {timestamps, positions, velocities, std::span<const bool>(valid.get(), valid_size)};
-  }
-  bool IsValid(std::size_t step) const { return valid == nullptr || valid[step]; }
-};
 
 // Noise-free constant-acceleration motion p(t) = p0 + v0 t + a t^2 / 2 sampled at `times`.
 Track ConstantAcceleration(const std::vector<double>& times, const Eigen::Vector2d& p0,
