@@ -15,6 +15,7 @@ using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 using StateMatrix = Eigen::Matrix<double, 6, 2>;  // column-major: [x_0..x_5, y_0..y_5]
 
+// BernsteinBasis(5, tau) in a fixed-size vector, for the per-step loop.
 Vector6 Basis(double tau) {
   static constexpr std::array<double, 6> kBinomial = {1, 5, 10, 10, 5, 1};
   Vector6 phi;

@@ -1,5 +1,6 @@
 #include "datasets/poly/observation_noise.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <array>
 #include <cmath>
@@ -9,14 +10,6 @@
 
 namespace trajbench::poly {
 namespace {
-
-Eigen::Matrix2d Rotation(double angle) {
-  const double c = std::cos(angle);
-  const double s = std::sin(angle);
-  Eigen::Matrix2d r;
-  r << c, -s, s, c;
-  return r;
-}
 
 // One row of the thesis table: sigma_psi [rad], sigma_c [m], sigma_r [m] at 10 / 20 / 40 m.
 struct TableRow {
@@ -51,7 +44,7 @@ Eigen::Matrix2d EgoPositionCovariance(const EgoNoise& noise) {
 
 Eigen::Matrix2d NonEgoPositionCovariance(const PolarNoise& noise, const Eigen::Vector2d& agent,
                                          const Eigen::Vector2d& ego, double ego_heading) {
-  const Eigen::Matrix2d to_global = Rotation(ego_heading);
+  const Eigen::Matrix2d to_global = Eigen::Rotation2Dd(ego_heading).toRotationMatrix();
   const Eigen::Vector2d local = to_global.transpose() * (agent - ego);
   const double range = local.norm();
   const double psi = std::atan2(local.y(), local.x());

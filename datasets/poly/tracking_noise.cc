@@ -1,6 +1,6 @@
 #include "datasets/poly/tracking_noise.h"
 
-#include <cmath>
+#include <Eigen/Geometry>
 
 namespace trajbench::poly {
 
@@ -36,10 +36,7 @@ Eigen::Matrix4d TrackingNoiseModel::Covariance(const Eigen::Vector2d& position, 
              : NonEgoPositionCovariance(non_ego, position, ego_position, ego_heading);
   if (final_step) position_covariance /= final_step_position_divisor;
   r.topLeftCorner<2, 2>() = position_covariance;
-  const double c = std::cos(heading);
-  const double s = std::sin(heading);
-  Eigen::Matrix2d rotation;
-  rotation << c, -s, s, c;
+  const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(heading).toRotationMatrix();
   const Eigen::Vector2d variances(velocity_sigma_longitudinal * velocity_sigma_longitudinal,
                                   velocity_sigma_lateral * velocity_sigma_lateral);
   r.bottomRightCorner<2, 2>() = rotation * variances.asDiagonal() * rotation.transpose();
