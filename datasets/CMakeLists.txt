@@ -1,2 +1,3 @@
 add_subdirectory(scene)
 add_subdirectory(poly)
+add_subdirectory(waymo)
