@@ -100,7 +100,7 @@ class ControlPointTracker {
 struct TrackedHistory {
   BernsteinCurve curve;  // over [t_last - window, t_last]
   TrackerCovariance covariance;
-  int updates = 0;  // valid observations used
+  int updates = 0;  // valid observations consumed (also those before a restart)
 };
 
 // Runs the tracker over a whole history (one entry per timestep, times increasing). Errors: no
