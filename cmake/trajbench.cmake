@@ -1,14 +1,22 @@
 # Build helpers shared by every module.
 
 # trajbench_module(NAME DEPS dep...)
-# A static library `trajbench_<NAME>` from every .cc file of the calling directory. Sources are
+# A static library `trajbench_<NAME>` from every .cc file of the calling directory (an interface
+# library when there is none). Sources are
 # picked up by glob (re-checked at build time) so that adding a file to a module needs no edit here.
 function(trajbench_module name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-  add_library(trajbench_${name} STATIC ${sources})
-  target_include_directories(trajbench_${name} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(trajbench_${name} PUBLIC ${ARG_DEPS})
+  if(sources)
+    add_library(trajbench_${name} STATIC ${sources})
+    target_include_directories(trajbench_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_link_libraries(trajbench_${name} PUBLIC ${ARG_DEPS})
+  else()
+    # A module of headers only.
+    add_library(trajbench_${name} INTERFACE)
+    target_include_directories(trajbench_${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(trajbench_${name} INTERFACE ${ARG_DEPS})
+  endif()
   add_library(trajbench::${name} ALIAS trajbench_${name})
 endfunction()
 

@@ -1,0 +1,1 @@
+# Generated C++ for the wire contracts: one library per proto package.
