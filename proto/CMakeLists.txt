@@ -1,1 +1,22 @@
-# Generated C++ for the wire contracts: one library per proto package.
+# Generated C++ for the wire contracts: one library per proto package, each generated into
+# ${CMAKE_CURRENT_BINARY_DIR}/<package dir>/ so that users include "<package dir>/<file>.pb.h".
+
+# trajbench_proto_library(NAME PROTOS file...)
+# A static library `trajbench_<NAME>_proto` (alias trajbench::<NAME>_proto) of the C++ generated
+# from the given .proto files (paths relative to this directory, imports resolved from here).
+function(trajbench_proto_library name)
+  cmake_parse_arguments(ARG "" "" "PROTOS" ${ARGN})
+  set(target trajbench_${name}_proto)
+  add_library(${target} STATIC ${ARG_PROTOS})
+  protobuf_generate(TARGET ${target} LANGUAGE cpp IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
+    PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
+  target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+  target_link_libraries(${target} PUBLIC protobuf::libprotobuf)
+  add_library(trajbench::${name}_proto ALIAS ${target})
+endfunction()
+
+trajbench_proto_library(waymo PROTOS
+  waymo/map.proto
+  waymo/scenario.proto
+  waymo/sim_agents_submission.proto
+  waymo/motion_submission.proto)

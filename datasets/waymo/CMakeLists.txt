@@ -1,1 +1,2 @@
-trajbench_module(waymo DEPS trajbench::scene absl::status absl::statusor absl::strings)
+trajbench_module(waymo DEPS trajbench::scene trajbench::waymo_proto absl::status absl::statusor
+  absl::strings)

@@ -1,0 +1,165 @@
+#include "datasets/waymo/motion_submission.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "absl/strings/str_cat.h"
+#include "datasets/waymo/bounded_file.h"
+#include "datasets/waymo/status_macros.h"
+#include "datasets/waymo/wire_enum.h"
+#include "waymo/motion_submission.pb.h"
+
+namespace trajbench::waymo {
+namespace {
+
+std::vector<std::string> Strings(const google::protobuf::RepeatedPtrField<std::string>& values) {
+  return std::vector<std::string>(values.begin(), values.end());
+}
+
+std::string ObjectName(const MotionScenarioPredictions& scenario, int32_t object_id) {
+  return absl::StrCat("motion scenario '", scenario.scenario_id, "' object ", object_id);
+}
+
+absl::Status ValidateObject(const MotionScenarioPredictions& scenario,
+                            const MotionObjectPrediction& object) {
+  if (object.trajectories.empty() ||
+      object.trajectories.size() > static_cast<size_t>(kMotionMaxTrajectories)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(ObjectName(scenario, object.object_id), ": ", object.trajectories.size(),
+                     " trajectories, expected 1 to ", kMotionMaxTrajectories));
+  }
+  for (size_t k = 0; k < object.trajectories.size(); ++k) {
+    const MotionScoredTrajectory& trajectory = object.trajectories[k];
+    if (trajectory.x.size() != static_cast<size_t>(kMotionPoints) ||
+        trajectory.y.size() != static_cast<size_t>(kMotionPoints)) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          ObjectName(scenario, object.object_id), " trajectory ", k, ": ", trajectory.x.size(),
+          " center_x and ", trajectory.y.size(), " center_y points, expected ", kMotionPoints));
+    }
+    if (!std::isfinite(trajectory.confidence)) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          ObjectName(scenario, object.object_id), " trajectory ", k, ": confidence is not finite"));
+    }
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::StatusOr<MotionSubmission> ParseMotionSubmission(std::string_view bytes,
+                                                       const std::string& source) {
+  MotionChallengeSubmission proto;
+  if (bytes.size() > kMaxSubmissionFileBytes ||
+      !proto.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+    return absl::DataLossError(absl::StrCat(source, ": ", bytes.size(),
+                                            " bytes do not parse as a MotionChallengeSubmission"));
+  }
+  MotionSubmission out;
+  out.scenarios.reserve(proto.scenario_predictions_size());
+  for (int i = 0; i < proto.scenario_predictions_size(); ++i) {
+    const ChallengeScenarioPredictions& predictions = proto.scenario_predictions(i);
+    if (predictions.has_joint_prediction()) {
+      return absl::UnimplementedError(absl::StrCat(source, ": scenario_predictions[", i,
+                                                   "] (scenario '", predictions.scenario_id(),
+                                                   "') holds a joint prediction"));
+    }
+    MotionScenarioPredictions& scenario = out.scenarios.emplace_back();
+    scenario.scenario_id = predictions.scenario_id();
+    for (const SingleObjectPrediction& prediction :
+         predictions.single_predictions().predictions()) {
+      MotionObjectPrediction& object = scenario.objects.emplace_back();
+      object.object_id = prediction.object_id();
+      for (const ScoredTrajectory& scored : prediction.trajectories()) {
+        const Trajectory& trajectory = scored.trajectory();
+        object.trajectories.push_back(
+            {scored.confidence(),
+             std::vector<float>(trajectory.center_x().begin(), trajectory.center_x().end()),
+             std::vector<float>(trajectory.center_y().begin(), trajectory.center_y().end())});
+      }
+    }
+  }
+  out.submission_type = WireEnumValue(proto, MotionChallengeSubmission::kSubmissionTypeFieldNumber,
+                                      proto.has_submission_type(), proto.submission_type());
+  out.account_name = proto.account_name();
+  out.unique_method_name = proto.unique_method_name();
+  out.authors = Strings(proto.authors());
+  out.affiliation = proto.affiliation();
+  out.description = proto.description();
+  out.method_link = proto.method_link();
+  out.uses_lidar_data = proto.uses_lidar_data();
+  out.uses_camera_data = proto.uses_camera_data();
+  out.uses_public_model_pretraining = proto.uses_public_model_pretraining();
+  out.num_model_parameters = proto.num_model_parameters();
+  out.public_model_names = Strings(proto.public_model_names());
+  return out;
+}
+
+absl::StatusOr<MotionSubmission> ReadMotionSubmission(const std::string& path, uint64_t max_bytes) {
+  WAYMO_ASSIGN_OR_RETURN(const std::string bytes,
+                         ReadBoundedFile(path, std::min(max_bytes, kMaxSubmissionFileBytes)));
+  return ParseMotionSubmission(bytes, path);
+}
+
+std::string EncodeMotionSubmission(const MotionSubmission& submission) {
+  MotionChallengeSubmission proto;
+  for (const MotionScenarioPredictions& scenario : submission.scenarios) {
+    ChallengeScenarioPredictions* predictions = proto.add_scenario_predictions();
+    predictions->set_scenario_id(scenario.scenario_id);
+    PredictionSet* set = predictions->mutable_single_predictions();
+    for (const MotionObjectPrediction& object : scenario.objects) {
+      SingleObjectPrediction* prediction = set->add_predictions();
+      prediction->set_object_id(object.object_id);
+      for (const MotionScoredTrajectory& trajectory : object.trajectories) {
+        ScoredTrajectory* scored = prediction->add_trajectories();
+        scored->set_confidence(trajectory.confidence);
+        Trajectory* points = scored->mutable_trajectory();
+        points->mutable_center_x()->Add(trajectory.x.begin(), trajectory.x.end());
+        points->mutable_center_y()->Add(trajectory.y.begin(), trajectory.y.end());
+      }
+    }
+  }
+  SetWireEnumValue(
+      &proto, MotionChallengeSubmission::kSubmissionTypeFieldNumber, submission.submission_type,
+      MotionChallengeSubmission::SubmissionType_IsValid, [&proto](int32_t v) {
+        proto.set_submission_type(static_cast<MotionChallengeSubmission::SubmissionType>(v));
+      });
+  proto.set_account_name(submission.account_name);
+  proto.set_unique_method_name(submission.unique_method_name);
+  for (const std::string& author : submission.authors) proto.add_authors(author);
+  proto.set_affiliation(submission.affiliation);
+  proto.set_description(submission.description);
+  proto.set_method_link(submission.method_link);
+  proto.set_uses_lidar_data(submission.uses_lidar_data);
+  proto.set_uses_camera_data(submission.uses_camera_data);
+  proto.set_uses_public_model_pretraining(submission.uses_public_model_pretraining);
+  proto.set_num_model_parameters(submission.num_model_parameters);
+  for (const std::string& name : submission.public_model_names) proto.add_public_model_names(name);
+  return proto.SerializeAsString();
+}
+
+absl::Status ValidateMotionSubmission(const MotionSubmission& submission) {
+  std::set<std::string> scenario_ids;
+  for (size_t i = 0; i < submission.scenarios.size(); ++i) {
+    const MotionScenarioPredictions& scenario = submission.scenarios[i];
+    if (scenario.scenario_id.empty()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("motion scenario_predictions[", i, "] has no scenario_id"));
+    }
+    if (!scenario_ids.insert(scenario.scenario_id).second) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("motion scenario '", scenario.scenario_id, "' appears more than once"));
+    }
+    std::set<int32_t> object_ids;
+    for (const MotionObjectPrediction& object : scenario.objects) {
+      if (!object_ids.insert(object.object_id).second) {
+        return absl::InvalidArgumentError(
+            absl::StrCat(ObjectName(scenario, object.object_id), ": predicted more than once"));
+      }
+      WAYMO_RETURN_IF_ERROR(ValidateObject(scenario, object));
+    }
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace trajbench::waymo
