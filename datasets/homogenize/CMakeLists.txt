@@ -1,2 +1,2 @@
-trajbench_module(homogenize DEPS trajbench::scene trajbench::poly absl::status absl::statusor
-  absl::strings)
+trajbench_module(homogenize DEPS trajbench::scene trajbench::poly trajbench::argoverse2 absl::status
+                     absl::statusor absl::strings)

@@ -1,1 +1,1 @@
-trajbench_unit_tests(homogenize DEPS trajbench::homogenize)
+trajbench_unit_tests(homogenize DEPS trajbench::homogenize trajbench::argoverse2)
