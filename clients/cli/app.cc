@@ -4,7 +4,10 @@
 #include <iostream>
 
 #include "clients/cli/demo_command.h"
+#include "clients/cli/import_command.h"
+#include "clients/cli/inspect_command.h"
 #include "clients/cli/poly_fit_command.h"
+#include "clients/cli/synth_command.h"
 
 namespace trajbench::cli {
 
@@ -16,6 +19,9 @@ int RunApp(int argc, char** argv) {
   version->callback([] { std::cout << "trajbench " << TRAJBENCH_VERSION << "\n"; });
   AddPolyCommand(app, exit_code);
   AddDemoCommand(app, exit_code);
+  AddSynthCommand(app, exit_code);
+  AddInspectCommand(app, exit_code);
+  AddImportCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -252,6 +252,9 @@ scene::RawState SceneAssembler::Observe(int agent, const scene::RawState& truth,
     state.width = 0.0;
     state.height = 0.0;
   } else {
+    state.x = static_cast<float>(state.x);
+    state.y = static_cast<float>(state.y);
+    state.z = static_cast<float>(state.z);
     state.heading = static_cast<float>(state.heading);
     state.vx = static_cast<float>(state.vx);
     state.vy = static_cast<float>(state.vy);

@@ -12,7 +12,8 @@
 // scored tracks (valid at every step), unscored tracks (valid over the whole history) and track
 // fragments (the rest, including tracks the tracker split in two); A2 object types; no box sizes,
 // no z. wo: 91 steps (current 10); Track ids and TYPE_* names; the sdc; box sizes and z per state
-// (float32 values: heading, velocity and sizes are rounded to float as the file stores them);
+// (float32 values: heading, velocity and sizes are rounded to float as the file stores them, and
+// so are x, y and z, which real WO files store as doubles holding float32 values);
 // tracks_to_predict (1-8, sometimes with the sdc, each with a difficulty) and sometimes
 // objects_of_interest; in about 85 % of the scenes the first non-sdc target is valid at step 49 and
 // the 40 steps after, in the others no target is; one dynamic map state per step.

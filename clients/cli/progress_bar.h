@@ -1,0 +1,48 @@
+// A one-line progress bar on stderr for long commands (synth, import). It draws only when stderr
+// is a terminal, so that logs and pipes stay clean; Update() is cheap and thread-safe and redraws
+// at most ten times a second.
+#ifndef TRAJBENCH_CLIENTS_CLI_PROGRESS_BAR_H_
+#define TRAJBENCH_CLIENTS_CLI_PROGRESS_BAR_H_
+
+#include <chrono>
+#include <cstdint>
+#include <mutex>
+#include <string>
+
+namespace trajbench::cli {
+
+class ProgressBar {
+ public:
+  // `label` precedes the bar ("import"); `total` may be 0 when unknown (then only counts show).
+  ProgressBar(std::string label, int64_t total);
+  ~ProgressBar();
+
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
+
+  void SetTotal(int64_t total);
+  // Records that `done` items are finished.
+  void Update(int64_t done);
+  // Draws the final state and ends the line (also done by the destructor).
+  void Finish();
+
+ private:
+  void Draw(bool final);
+
+  std::string label_;
+  int64_t total_;
+  int64_t done_ = 0;
+  bool enabled_;
+  bool finished_ = false;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_draw_;
+  std::mutex mutex_;
+};
+
+// Formats a bar line: "label [#####.....]  50/100  12.3/s  ETA 4s". Exposed for tests.
+std::string FormatProgressLine(const std::string& label, int64_t done, int64_t total,
+                               double seconds, int width);
+
+}  // namespace trajbench::cli
+
+#endif  // TRAJBENCH_CLIENTS_CLI_PROGRESS_BAR_H_

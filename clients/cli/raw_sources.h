@@ -1,0 +1,31 @@
+// Finds the raw dataset files under the paths a user names (`inspect`, `import`): A2 scenario
+// directories (holding scenario_<id>.parquet) and WO TFRecord shards (*.tfrecord*). A path may be
+// a scenario directory, a shard, or a directory searched recursively for either. Results are
+// sorted so that every run visits the scenes in the same order.
+#ifndef TRAJBENCH_CLIENTS_CLI_RAW_SOURCES_H_
+#define TRAJBENCH_CLIENTS_CLI_RAW_SOURCES_H_
+
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+
+namespace trajbench::cli {
+
+struct RawSources {
+  std::vector<std::string> a2_scenario_dirs;
+  std::vector<std::string> wo_shards;
+};
+
+// Whether `dir` holds an A2 scenario file (scenario_*.parquet).
+bool IsA2ScenarioDir(const std::string& dir);
+
+// Whether the file name looks like a WO scenario shard ("*.tfrecord" or "*.tfrecord-*").
+bool IsWoShardName(const std::string& path);
+
+// Fails with NotFound naming the path when a path does not exist or holds neither kind.
+absl::StatusOr<RawSources> FindRawSources(const std::vector<std::string>& paths);
+
+}  // namespace trajbench::cli
+
+#endif  // TRAJBENCH_CLIENTS_CLI_RAW_SOURCES_H_

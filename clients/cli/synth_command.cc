@@ -1,0 +1,71 @@
+#include "clients/cli/synth_command.h"
+
+#include <chrono>
+#include <cstdint>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "clients/cli/progress_bar.h"
+#include "datasets/synthetic/dataset_writer.h"
+#include "datasets/synthetic/domain.h"
+
+namespace trajbench::cli {
+namespace {
+
+struct SynthRequest {
+  std::string domain;
+  int64_t scenes = 0;
+  uint64_t seed = 1;
+  std::string out;
+};
+
+int RunSynth(const SynthRequest& request) {
+  absl::StatusOr<synthetic::Domain> domain = synthetic::ParseDomain(request.domain);
+  if (!domain.ok()) {
+    std::cerr << "trajbench synth: " << domain.status().message() << "\n";
+    return 2;
+  }
+  synthetic::SyntheticOptions options;
+  options.domain = *domain;
+  options.seed = request.seed;
+  const auto start = std::chrono::steady_clock::now();
+  ProgressBar bar("synth " + request.domain, request.scenes);
+  const absl::Status status = synthetic::WriteSyntheticDataset(
+      options, request.scenes, request.out, [&bar](int64_t done, int64_t) { bar.Update(done); });
+  bar.Finish();
+  if (!status.ok()) {
+    std::cerr << "trajbench synth: " << status.message() << "\n";
+    return 1;
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::json summary = {{"domain", request.domain},
+                            {"scenes", request.scenes},
+                            {"seed", request.seed},
+                            {"out", request.out},
+                            {"seconds", seconds}};
+  std::cout << summary.dump() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void AddSynthCommand(CLI::App& app, int& exit_code) {
+  auto request = std::make_shared<SynthRequest>();
+  CLI::App* synth = app.add_subcommand(
+      "synth", "Write a synthetic dataset in A2 or WO native format (deterministic in --seed)");
+  synth->add_option("--domain", request->domain, "a2 or wo")
+      ->required()
+      ->check(CLI::IsMember({"a2", "wo"}));
+  synth->add_option("--scenes", request->scenes, "Number of scenes")
+      ->required()
+      ->check(CLI::Range(int64_t{1}, int64_t{10'000'000}));
+  synth->add_option("--seed", request->seed, "Random seed")->default_val(1);
+  synth->add_option("--out", request->out, "Output directory")->required();
+  synth->callback([request, &exit_code] { exit_code = RunSynth(*request); });
+}
+
+}  // namespace trajbench::cli

@@ -1,0 +1,162 @@
+// Import throughput: read + homogenize + polynomial fits + cache encoding, per scene on one core,
+// for synthetic WO-domain scenes (the size of real WO scenes: ~80 agents, ~300 map features). The
+// per-stage benchmarks show where the time goes; BM_ImportPipelineWo runs the whole `trajbench
+// import` pipeline (files in, cache file out) on one thread.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "clients/cli/import_pipeline.h"
+#include "datasets/cache/scene_codec.h"
+#include "datasets/homogenize/homogenizer.h"
+#include "datasets/synthetic/dataset_writer.h"
+#include "datasets/synthetic/scene_generator.h"
+#include "datasets/waymo/scenario_conversion.h"
+#include "waymo/scenario.pb.h"
+
+namespace trajbench {
+namespace {
+
+constexpr int kScenes = 16;
+
+struct WoCorpus {
+  std::vector<std::string> records;
+  std::vector<scene::RawScene> raw;
+  double agents = 0.0;
+  double map_features = 0.0;
+};
+
+WoCorpus BuildCorpus() {
+  WoCorpus corpus;
+  synthetic::SyntheticOptions options;
+  options.domain = synthetic::Domain::kWo;
+  options.seed = 11;
+  for (int i = 0; i < kScenes; ++i) {
+    absl::StatusOr<scene::RawScene> raw = synthetic::GenerateScene(options, i);
+    if (!raw.ok()) continue;
+    const scene::RawMap& map = raw->map;
+    corpus.agents += static_cast<double>(raw->tracks.size()) / kScenes;
+    corpus.map_features +=
+        static_cast<double>(map.lanes.size() + map.road_lines.size() + map.road_edges.size() +
+                            map.crosswalks.size() + map.stop_signs.size() + map.speed_bumps.size() +
+                            map.driveways.size()) /
+        kScenes;
+    corpus.records.push_back(waymo::ScenarioFromRawScene(*raw).SerializeAsString());
+    corpus.raw.push_back(std::move(*raw));
+  }
+  return corpus;
+}
+
+const WoCorpus& Corpus() {
+  static const WoCorpus corpus = BuildCorpus();
+  return corpus;
+}
+
+void SetSceneCounters(benchmark::State& state, int64_t scenes) {
+  state.SetItemsProcessed(scenes);
+  state.counters["agents"] = Corpus().agents;
+  state.counters["map_features"] = Corpus().map_features;
+}
+
+homogenize::HomogenizeOptions Options(homogenize::Task task) {
+  homogenize::HomogenizeOptions options;
+  options.task = task;
+  options.horizon_steps = 41;
+  return options;
+}
+
+// Proto parse + conversion to RawScene.
+void BM_ReadWoScene(benchmark::State& state) {
+  const WoCorpus& corpus = Corpus();
+  int64_t done = 0;
+  for (auto _ : state) {
+    waymo::Scenario scenario;
+    scenario.ParseFromString(corpus.records[done % corpus.records.size()]);
+    absl::StatusOr<scene::RawScene> raw = waymo::RawSceneFromScenario(scenario);
+    benchmark::DoNotOptimize(raw);
+    ++done;
+  }
+  SetSceneCounters(state, done);
+}
+BENCHMARK(BM_ReadWoScene)->Unit(benchmark::kMillisecond);
+
+// Homogenization with the history tracker and the TLS map fits.
+void BM_HomogenizeWoScene(benchmark::State& state) {
+  const WoCorpus& corpus = Corpus();
+  const homogenize::HomogenizeOptions options = Options(homogenize::Task::kSimAgents);
+  int64_t done = 0;
+  for (auto _ : state) {
+    absl::StatusOr<homogenize::HomogenizeOutcome> outcome =
+        homogenize::Homogenize(corpus.raw[done % corpus.raw.size()], options);
+    benchmark::DoNotOptimize(outcome);
+    ++done;
+  }
+  SetSceneCounters(state, done);
+}
+BENCHMARK(BM_HomogenizeWoScene)->Unit(benchmark::kMillisecond);
+
+// Read + homogenize + cache encoding of one scene: the per-scene work of `import`.
+void BM_ImportWoScene(benchmark::State& state) {
+  const WoCorpus& corpus = Corpus();
+  const homogenize::HomogenizeOptions options = Options(homogenize::Task::kSimAgents);
+  int64_t done = 0;
+  size_t bytes = 0;
+  for (auto _ : state) {
+    waymo::Scenario scenario;
+    scenario.ParseFromString(corpus.records[done % corpus.records.size()]);
+    absl::StatusOr<scene::RawScene> raw = waymo::RawSceneFromScenario(scenario);
+    if (!raw.ok()) {
+      state.SkipWithError("conversion failed");
+      return;
+    }
+    absl::StatusOr<homogenize::HomogenizeOutcome> outcome = homogenize::Homogenize(*raw, options);
+    if (!outcome.ok() || !outcome->scene) {
+      state.SkipWithError("homogenization failed");
+      return;
+    }
+    const std::string input = cache::EncodeSceneInput(outcome->scene->input);
+    const std::string truth = cache::EncodeSceneTruth(outcome->scene->truth);
+    bytes += input.size() + truth.size();
+    ++done;
+  }
+  SetSceneCounters(state, done);
+  state.counters["cache_bytes_per_scene"] = done > 0 ? static_cast<double>(bytes) / done : 0.0;
+}
+BENCHMARK(BM_ImportWoScene)->Unit(benchmark::kMillisecond);
+
+// The whole pipeline of `trajbench import --threads 1` over one shard: file reading, CRC checks,
+// homogenization, cache writing.
+void BM_ImportPipelineWo(benchmark::State& state) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "trajbench_import_bench";
+  std::filesystem::remove_all(dir);
+  synthetic::SyntheticOptions synth;
+  synth.domain = synthetic::Domain::kWo;
+  synth.seed = 11;
+  if (!synthetic::WriteSyntheticDataset(synth, kScenes, (dir / "raw").string()).ok()) {
+    state.SkipWithError("could not write the synthetic shard");
+    return;
+  }
+  cli::ImportOptions options;
+  options.dataset = scene::DatasetId::kWaymo;
+  options.raw_paths = {(dir / "raw").string()};
+  options.homogenize = Options(homogenize::Task::kSimAgents);
+  options.out = (dir / "wo.cache").string();
+  int64_t done = 0;
+  for (auto _ : state) {
+    absl::StatusOr<cli::ImportSummary> summary = cli::RunImport(options);
+    if (!summary.ok()) {
+      state.SkipWithError("import failed");
+      break;
+    }
+    done += summary->report.scenes_in;
+  }
+  SetSceneCounters(state, done);
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_ImportPipelineWo)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace trajbench

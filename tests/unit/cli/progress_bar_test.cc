@@ -1,0 +1,27 @@
+#include "clients/cli/progress_bar.h"
+
+#include <gtest/gtest.h>
+
+namespace trajbench::cli {
+namespace {
+
+TEST(ProgressLineTest, HalfDoneWithRateAndEta) {
+  // 50 of 100 in 10 s: 5 items/s, 50 left -> 10 s; 5 of 10 cells filled.
+  EXPECT_EQ(FormatProgressLine("import", 50, 100, 10.0, 10),
+            "import [#####.....] 50/100  5.0/s  ETA 10s");
+}
+
+TEST(ProgressLineTest, DoneHasNoEta) {
+  EXPECT_EQ(FormatProgressLine("synth a2", 4, 4, 2.0, 4), "synth a2 [####] 4/4  2.0/s");
+}
+
+TEST(ProgressLineTest, UnknownTotalShowsCountOnly) {
+  EXPECT_EQ(FormatProgressLine("import wo", 7, 0, 0.0, 10), "import wo 7  0.0/s");
+}
+
+TEST(ProgressLineTest, OvershootIsClampedToAFullBar) {
+  EXPECT_EQ(FormatProgressLine("x", 12, 10, 1.0, 5), "x [#####] 12/10  12.0/s");
+}
+
+}  // namespace
+}  // namespace trajbench::cli
