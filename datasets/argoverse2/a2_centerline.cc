@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
-#include "datasets/argoverse2/status_macros.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::argoverse2 {
 namespace {
@@ -58,10 +58,10 @@ absl::StatusOr<scene::MapPoints> A2CenterlineFromBoundaries(const scene::MapPoin
   }
   if (left.size() == 1) return AverageWithPoint(left.front(), right);
   if (right.size() == 1) return AverageWithPoint(right.front(), left);
-  ARGOVERSE2_ASSIGN_OR_RETURN(scene::MapPoints left_resampled,
-                              ResampleByArcLength(left, kA2CenterlinePoints));
-  ARGOVERSE2_ASSIGN_OR_RETURN(scene::MapPoints right_resampled,
-                              ResampleByArcLength(right, kA2CenterlinePoints));
+  TRAJBENCH_ASSIGN_OR_RETURN(scene::MapPoints left_resampled,
+                             ResampleByArcLength(left, kA2CenterlinePoints));
+  TRAJBENCH_ASSIGN_OR_RETURN(scene::MapPoints right_resampled,
+                             ResampleByArcLength(right, kA2CenterlinePoints));
   scene::MapPoints mid(kA2CenterlinePoints);
   for (int i = 0; i < kA2CenterlinePoints; ++i) {
     mid[i] = 0.5 * (left_resampled[i] + right_resampled[i]);

@@ -11,7 +11,7 @@
 #include "absl/strings/str_cat.h"
 #include "datasets/argoverse2/a2_centerline.h"
 #include "datasets/argoverse2/file_bytes.h"
-#include "datasets/argoverse2/status_macros.h"
+#include "datasets/scene/status_macros.h"
 #include "nlohmann/json.hpp"
 
 namespace trajbench::argoverse2 {
@@ -58,7 +58,7 @@ absl::StatusOr<int64_t> Integer(const Json& value, const Where& where) {
 
 absl::StatusOr<std::optional<int64_t>> OptionalInteger(const Json& value, const Where& where) {
   if (value.is_null()) return std::nullopt;
-  ARGOVERSE2_ASSIGN_OR_RETURN(int64_t integer, Integer(value, where));
+  TRAJBENCH_ASSIGN_OR_RETURN(int64_t integer, Integer(value, where));
   return integer;
 }
 
@@ -67,7 +67,7 @@ absl::StatusOr<std::vector<int64_t>> IntegerList(const Json& value, const Where&
   std::vector<int64_t> list;
   list.reserve(value.size());
   for (size_t i = 0; i < value.size(); ++i) {
-    ARGOVERSE2_ASSIGN_OR_RETURN(int64_t integer, Integer(value[i], where.Index(i)));
+    TRAJBENCH_ASSIGN_OR_RETURN(int64_t integer, Integer(value[i], where.Index(i)));
     list.push_back(integer);
   }
   return list;
@@ -78,8 +78,8 @@ absl::StatusOr<Eigen::Vector3d> Point(const Json& value, const Where& where) {
   Eigen::Vector3d point;
   const char* const keys[] = {"x", "y", "z"};
   for (int axis = 0; axis < 3; ++axis) {
-    ARGOVERSE2_ASSIGN_OR_RETURN(const Json* coordinate, Member(value, keys[axis], where));
-    ARGOVERSE2_ASSIGN_OR_RETURN(point[axis], Number(*coordinate, where.Field(keys[axis])));
+    TRAJBENCH_ASSIGN_OR_RETURN(const Json* coordinate, Member(value, keys[axis], where));
+    TRAJBENCH_ASSIGN_OR_RETURN(point[axis], Number(*coordinate, where.Field(keys[axis])));
   }
   return point;
 }
@@ -91,7 +91,7 @@ absl::StatusOr<MapPoints> Points(const Json& value, const Where& where) {
   MapPoints points;
   points.reserve(value.size());
   for (size_t i = 0; i < value.size(); ++i) {
-    ARGOVERSE2_ASSIGN_OR_RETURN(Eigen::Vector3d point, Point(value[i], where.Index(i)));
+    TRAJBENCH_ASSIGN_OR_RETURN(Eigen::Vector3d point, Point(value[i], where.Index(i)));
     points.push_back(point);
   }
   return points;
@@ -100,7 +100,7 @@ absl::StatusOr<MapPoints> Points(const Json& value, const Where& where) {
 template <typename T, typename Parse>
 absl::StatusOr<T> ParseMember(const Json& object, const char* key, const Where& where,
                               Parse parse) {
-  ARGOVERSE2_ASSIGN_OR_RETURN(const Json* value, Member(object, key, where));
+  TRAJBENCH_ASSIGN_OR_RETURN(const Json* value, Member(object, key, where));
   return parse(*value, where.Field(key));
 }
 
@@ -127,7 +127,7 @@ absl::StatusOr<bool> BoolMember(const Json& object, const char* key, const Where
 // The element's id, which must equal its key.
 absl::StatusOr<int64_t> ElementId(const Json& element, const std::string& key, const Where& where) {
   if (!element.is_object()) return where.Error("expected an object");
-  ARGOVERSE2_ASSIGN_OR_RETURN(int64_t id, ParseMember<int64_t>(element, "id", where, Integer));
+  TRAJBENCH_ASSIGN_OR_RETURN(int64_t id, ParseMember<int64_t>(element, "id", where, Integer));
   if (absl::StrCat(id) != key) {
     return where.Field("id").Error(absl::StrCat("id ", id, " differs from its key"));
   }
@@ -144,8 +144,8 @@ absl::StatusOr<MapElementType> LaneType(const std::string& name, const Where& wh
 
 absl::StatusOr<std::vector<scene::RawLaneNeighbor>> Neighbors(const Json& lane, const char* key,
                                                               const Where& where) {
-  ARGOVERSE2_ASSIGN_OR_RETURN(std::optional<int64_t> id, ParseMember<std::optional<int64_t>>(
-                                                             lane, key, where, OptionalInteger));
+  TRAJBENCH_ASSIGN_OR_RETURN(std::optional<int64_t> id, ParseMember<std::optional<int64_t>>(
+                                                            lane, key, where, OptionalInteger));
   std::vector<scene::RawLaneNeighbor> neighbors;
   if (id.has_value()) {
     scene::RawLaneNeighbor neighbor;
@@ -158,26 +158,26 @@ absl::StatusOr<std::vector<scene::RawLaneNeighbor>> Neighbors(const Json& lane, 
 absl::StatusOr<scene::RawLane> ParseLane(const Json& element, const std::string& key,
                                          const Where& where) {
   scene::RawLane lane;
-  ARGOVERSE2_ASSIGN_OR_RETURN(lane.id, ElementId(element, key, where));
-  ARGOVERSE2_ASSIGN_OR_RETURN(lane.is_intersection, BoolMember(element, "is_intersection", where));
-  ARGOVERSE2_ASSIGN_OR_RETURN(std::string lane_type, StringMember(element, "lane_type", where));
-  ARGOVERSE2_ASSIGN_OR_RETURN(lane.type, LaneType(lane_type, where.Field("lane_type")));
-  ARGOVERSE2_ASSIGN_OR_RETURN(lane.left_boundary,
-                              PointsMember(element, "left_lane_boundary", where));
-  ARGOVERSE2_ASSIGN_OR_RETURN(lane.right_boundary,
-                              PointsMember(element, "right_lane_boundary", where));
-  ARGOVERSE2_ASSIGN_OR_RETURN(lane.left_mark_type,
-                              StringMember(element, "left_lane_mark_type", where));
-  ARGOVERSE2_ASSIGN_OR_RETURN(lane.right_mark_type,
-                              StringMember(element, "right_lane_mark_type", where));
-  ARGOVERSE2_ASSIGN_OR_RETURN(lane.left_neighbors, Neighbors(element, "left_neighbor_id", where));
-  ARGOVERSE2_ASSIGN_OR_RETURN(lane.right_neighbors, Neighbors(element, "right_neighbor_id", where));
-  ARGOVERSE2_ASSIGN_OR_RETURN(lane.predecessors, ParseMember<std::vector<int64_t>>(
-                                                     element, "predecessors", where, IntegerList));
-  ARGOVERSE2_ASSIGN_OR_RETURN(lane.successors, ParseMember<std::vector<int64_t>>(
-                                                   element, "successors", where, IntegerList));
+  TRAJBENCH_ASSIGN_OR_RETURN(lane.id, ElementId(element, key, where));
+  TRAJBENCH_ASSIGN_OR_RETURN(lane.is_intersection, BoolMember(element, "is_intersection", where));
+  TRAJBENCH_ASSIGN_OR_RETURN(std::string lane_type, StringMember(element, "lane_type", where));
+  TRAJBENCH_ASSIGN_OR_RETURN(lane.type, LaneType(lane_type, where.Field("lane_type")));
+  TRAJBENCH_ASSIGN_OR_RETURN(lane.left_boundary,
+                             PointsMember(element, "left_lane_boundary", where));
+  TRAJBENCH_ASSIGN_OR_RETURN(lane.right_boundary,
+                             PointsMember(element, "right_lane_boundary", where));
+  TRAJBENCH_ASSIGN_OR_RETURN(lane.left_mark_type,
+                             StringMember(element, "left_lane_mark_type", where));
+  TRAJBENCH_ASSIGN_OR_RETURN(lane.right_mark_type,
+                             StringMember(element, "right_lane_mark_type", where));
+  TRAJBENCH_ASSIGN_OR_RETURN(lane.left_neighbors, Neighbors(element, "left_neighbor_id", where));
+  TRAJBENCH_ASSIGN_OR_RETURN(lane.right_neighbors, Neighbors(element, "right_neighbor_id", where));
+  TRAJBENCH_ASSIGN_OR_RETURN(lane.predecessors, ParseMember<std::vector<int64_t>>(
+                                                    element, "predecessors", where, IntegerList));
+  TRAJBENCH_ASSIGN_OR_RETURN(lane.successors, ParseMember<std::vector<int64_t>>(
+                                                  element, "successors", where, IntegerList));
   if (element.contains("centerline")) {
-    ARGOVERSE2_ASSIGN_OR_RETURN(lane.centerline, PointsMember(element, "centerline", where));
+    TRAJBENCH_ASSIGN_OR_RETURN(lane.centerline, PointsMember(element, "centerline", where));
     lane.centerline_source = scene::CenterlineSource::kStored;
   } else {
     absl::StatusOr<MapPoints> derived =
@@ -192,9 +192,9 @@ absl::StatusOr<scene::RawLane> ParseLane(const Json& element, const std::string&
 absl::StatusOr<scene::RawPolygon> ParseCrossing(const Json& element, const std::string& key,
                                                 const Where& where) {
   scene::RawPolygon crossing;
-  ARGOVERSE2_ASSIGN_OR_RETURN(crossing.id, ElementId(element, key, where));
-  ARGOVERSE2_ASSIGN_OR_RETURN(crossing.polygon, PointsMember(element, "edge1", where));
-  ARGOVERSE2_ASSIGN_OR_RETURN(MapPoints edge2, PointsMember(element, "edge2", where));
+  TRAJBENCH_ASSIGN_OR_RETURN(crossing.id, ElementId(element, key, where));
+  TRAJBENCH_ASSIGN_OR_RETURN(crossing.polygon, PointsMember(element, "edge1", where));
+  TRAJBENCH_ASSIGN_OR_RETURN(MapPoints edge2, PointsMember(element, "edge2", where));
   crossing.polygon.insert(crossing.polygon.end(), edge2.rbegin(), edge2.rend());
   return crossing;
 }
@@ -202,8 +202,8 @@ absl::StatusOr<scene::RawPolygon> ParseCrossing(const Json& element, const std::
 absl::StatusOr<scene::RawPolygon> ParseDrivableArea(const Json& element, const std::string& key,
                                                     const Where& where) {
   scene::RawPolygon area;
-  ARGOVERSE2_ASSIGN_OR_RETURN(area.id, ElementId(element, key, where));
-  ARGOVERSE2_ASSIGN_OR_RETURN(area.polygon, PointsMember(element, "area_boundary", where));
+  TRAJBENCH_ASSIGN_OR_RETURN(area.id, ElementId(element, key, where));
+  TRAJBENCH_ASSIGN_OR_RETURN(area.polygon, PointsMember(element, "area_boundary", where));
   return area;
 }
 
@@ -217,7 +217,7 @@ absl::Status ParseSection(const Json& root, const char* name, const std::string&
   out.reserve(section->size());
   for (auto it = section->begin(); it != section->end(); ++it) {
     const Where where{source, absl::StrCat(name, "[\"", it.key(), "\"]")};
-    ARGOVERSE2_ASSIGN_OR_RETURN(T element, parse(it.value(), it.key(), where));
+    TRAJBENCH_ASSIGN_OR_RETURN(T element, parse(it.value(), it.key(), where));
     out.push_back(std::move(element));
   }
   return absl::OkStatus();
@@ -328,16 +328,16 @@ absl::Status CheckLane(const scene::RawLane& lane) {
       !lane.right_boundaries.empty() || lane.speed_limit.has_value() || lane.interpolating) {
     return absl::InvalidArgumentError(absl::StrCat(what, ": has WO-only fields"));
   }
-  ARGOVERSE2_RETURN_IF_ERROR(CheckPoints(lane.centerline, absl::StrCat(what, " centerline")));
-  ARGOVERSE2_RETURN_IF_ERROR(
+  TRAJBENCH_RETURN_IF_ERROR(CheckPoints(lane.centerline, absl::StrCat(what, " centerline")));
+  TRAJBENCH_RETURN_IF_ERROR(
       CheckPoints(lane.left_boundary, absl::StrCat(what, " left_lane_boundary")));
-  ARGOVERSE2_RETURN_IF_ERROR(
+  TRAJBENCH_RETURN_IF_ERROR(
       CheckPoints(lane.right_boundary, absl::StrCat(what, " right_lane_boundary")));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckNeighbors(lane.left_neighbors, absl::StrCat(what, " left")));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckNeighbors(lane.right_neighbors, absl::StrCat(what, " right")));
+  TRAJBENCH_RETURN_IF_ERROR(CheckNeighbors(lane.left_neighbors, absl::StrCat(what, " left")));
+  TRAJBENCH_RETURN_IF_ERROR(CheckNeighbors(lane.right_neighbors, absl::StrCat(what, " right")));
   if (lane.centerline_source == scene::CenterlineSource::kDerivedFromBoundaries) {
-    ARGOVERSE2_ASSIGN_OR_RETURN(
-        MapPoints derived, A2CenterlineFromBoundaries(lane.left_boundary, lane.right_boundary));
+    TRAJBENCH_ASSIGN_OR_RETURN(MapPoints derived,
+                               A2CenterlineFromBoundaries(lane.left_boundary, lane.right_boundary));
     if (derived != lane.centerline) {
       return absl::InvalidArgumentError(
           absl::StrCat(what, ": derived centerline differs from the boundaries' midline"));
@@ -370,16 +370,16 @@ absl::StatusOr<scene::RawMap> ParseA2MapJson(std::string_view json, const std::s
     return absl::InvalidArgumentError(absl::StrCat(source, ": expected a JSON object at the top"));
   }
   scene::RawMap map;
-  ARGOVERSE2_RETURN_IF_ERROR(
+  TRAJBENCH_RETURN_IF_ERROR(
       ParseSection(root, "drivable_areas", source, ParseDrivableArea, map.drivable_areas));
-  ARGOVERSE2_RETURN_IF_ERROR(ParseSection(root, "lane_segments", source, ParseLane, map.lanes));
-  ARGOVERSE2_RETURN_IF_ERROR(
+  TRAJBENCH_RETURN_IF_ERROR(ParseSection(root, "lane_segments", source, ParseLane, map.lanes));
+  TRAJBENCH_RETURN_IF_ERROR(
       ParseSection(root, "pedestrian_crossings", source, ParseCrossing, map.crosswalks));
   return map;
 }
 
 absl::StatusOr<scene::RawMap> ReadA2MapJson(const std::string& path) {
-  ARGOVERSE2_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, ReadFileBytes(path));
+  TRAJBENCH_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, ReadFileBytes(path));
   return ParseA2MapJson(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
                         path);
 }
@@ -405,19 +405,19 @@ absl::Status CheckA2MapEncodable(const scene::RawMap& map) {
     return absl::InvalidArgumentError(
         "map has WO-only features (road edges, road lines, stop signs, speed bumps, driveways)");
   }
-  ARGOVERSE2_RETURN_IF_ERROR(CheckUniqueIds(map.lanes, "lane_segments"));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckUniqueIds(map.crosswalks, "pedestrian_crossings"));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckUniqueIds(map.drivable_areas, "drivable_areas"));
-  for (const scene::RawLane& lane : map.lanes) ARGOVERSE2_RETURN_IF_ERROR(CheckLane(lane));
+  TRAJBENCH_RETURN_IF_ERROR(CheckUniqueIds(map.lanes, "lane_segments"));
+  TRAJBENCH_RETURN_IF_ERROR(CheckUniqueIds(map.crosswalks, "pedestrian_crossings"));
+  TRAJBENCH_RETURN_IF_ERROR(CheckUniqueIds(map.drivable_areas, "drivable_areas"));
+  for (const scene::RawLane& lane : map.lanes) TRAJBENCH_RETURN_IF_ERROR(CheckLane(lane));
   for (const scene::RawPolygon& crossing : map.crosswalks) {
     const std::string what = absl::StrCat("pedestrian crossing ", crossing.id);
     if (crossing.polygon.size() < 2) {
       return absl::InvalidArgumentError(absl::StrCat(what, ": fewer than 2 vertices"));
     }
-    ARGOVERSE2_RETURN_IF_ERROR(CheckPoints(crossing.polygon, what));
+    TRAJBENCH_RETURN_IF_ERROR(CheckPoints(crossing.polygon, what));
   }
   for (const scene::RawPolygon& area : map.drivable_areas) {
-    ARGOVERSE2_RETURN_IF_ERROR(CheckPoints(area.polygon, absl::StrCat("drivable area ", area.id)));
+    TRAJBENCH_RETURN_IF_ERROR(CheckPoints(area.polygon, absl::StrCat("drivable area ", area.id)));
   }
   return absl::OkStatus();
 }

@@ -16,7 +16,7 @@
 #include "datasets/argoverse2/a2_map_json.h"
 #include "datasets/argoverse2/a2_time_axis.h"
 #include "datasets/argoverse2/a2_track_id.h"
-#include "datasets/argoverse2/status_macros.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::argoverse2 {
 namespace {
@@ -75,50 +75,50 @@ absl::Status CheckLength(const Column<T>& column, const char* name, int64_t num_
 
 absl::StatusOr<A2Columns> ReadColumns(const ParquetTable& table, const Context& context) {
   A2Columns c;
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.observed, BoolColumn(table, "observed"));
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.track_id, StringColumn(table, "track_id"));
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.object_type, StringColumn(table, "object_type"));
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.object_category, Int64Column(table, "object_category"));
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.timestep, Int64Column(table, "timestep"));
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.position_x, DoubleColumn(table, "position_x"));
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.position_y, DoubleColumn(table, "position_y"));
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.heading, DoubleColumn(table, "heading"));
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.velocity_x, DoubleColumn(table, "velocity_x"));
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.velocity_y, DoubleColumn(table, "velocity_y"));
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.scenario_id, StringColumn(table, "scenario_id"));
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.start_timestamp, DoubleColumn(table, "start_timestamp"));
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.end_timestamp, DoubleColumn(table, "end_timestamp"));
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.num_timestamps, Int64Column(table, "num_timestamps"));
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.focal_track_id, StringColumn(table, "focal_track_id"));
-  ARGOVERSE2_ASSIGN_OR_RETURN(c.city, StringColumn(table, "city"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.observed, BoolColumn(table, "observed"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.track_id, StringColumn(table, "track_id"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.object_type, StringColumn(table, "object_type"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.object_category, Int64Column(table, "object_category"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.timestep, Int64Column(table, "timestep"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.position_x, DoubleColumn(table, "position_x"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.position_y, DoubleColumn(table, "position_y"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.heading, DoubleColumn(table, "heading"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.velocity_x, DoubleColumn(table, "velocity_x"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.velocity_y, DoubleColumn(table, "velocity_y"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.scenario_id, StringColumn(table, "scenario_id"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.start_timestamp, DoubleColumn(table, "start_timestamp"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.end_timestamp, DoubleColumn(table, "end_timestamp"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.num_timestamps, Int64Column(table, "num_timestamps"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.focal_track_id, StringColumn(table, "focal_track_id"));
+  TRAJBENCH_ASSIGN_OR_RETURN(c.city, StringColumn(table, "city"));
   if (table.Find("map_id") != nullptr) {
-    ARGOVERSE2_ASSIGN_OR_RETURN(c.map_id, Int64Column(table, "map_id"));
+    TRAJBENCH_ASSIGN_OR_RETURN(c.map_id, Int64Column(table, "map_id"));
   }
   if (table.Find("slice_id") != nullptr) {
-    ARGOVERSE2_ASSIGN_OR_RETURN(c.slice_id, StringColumn(table, "slice_id"));
+    TRAJBENCH_ASSIGN_OR_RETURN(c.slice_id, StringColumn(table, "slice_id"));
   }
   const int64_t n = table.num_rows;
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.observed, "observed", n, context));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.track_id, "track_id", n, context));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.object_type, "object_type", n, context));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.object_category, "object_category", n, context));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.timestep, "timestep", n, context));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.position_x, "position_x", n, context));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.position_y, "position_y", n, context));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.heading, "heading", n, context));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.velocity_x, "velocity_x", n, context));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.velocity_y, "velocity_y", n, context));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.scenario_id, "scenario_id", n, context));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.start_timestamp, "start_timestamp", n, context));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.end_timestamp, "end_timestamp", n, context));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.num_timestamps, "num_timestamps", n, context));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.focal_track_id, "focal_track_id", n, context));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckLength(c.city, "city", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.observed, "observed", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.track_id, "track_id", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.object_type, "object_type", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.object_category, "object_category", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.timestep, "timestep", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.position_x, "position_x", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.position_y, "position_y", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.heading, "heading", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.velocity_x, "velocity_x", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.velocity_y, "velocity_y", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.scenario_id, "scenario_id", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.start_timestamp, "start_timestamp", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.end_timestamp, "end_timestamp", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.num_timestamps, "num_timestamps", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.focal_track_id, "focal_track_id", n, context));
+  TRAJBENCH_RETURN_IF_ERROR(CheckLength(c.city, "city", n, context));
   if (c.map_id.has_value()) {
-    ARGOVERSE2_RETURN_IF_ERROR(CheckLength(*c.map_id, "map_id", n, context));
+    TRAJBENCH_RETURN_IF_ERROR(CheckLength(*c.map_id, "map_id", n, context));
   }
   if (c.slice_id.has_value()) {
-    ARGOVERSE2_RETURN_IF_ERROR(CheckLength(*c.slice_id, "slice_id", n, context));
+    TRAJBENCH_RETURN_IF_ERROR(CheckLength(*c.slice_id, "slice_id", n, context));
   }
   return c;
 }
@@ -148,7 +148,7 @@ absl::StatusOr<std::optional<T>> ScenarioValue(const Column<T>& column, const ch
 template <typename T>
 absl::StatusOr<T> RequiredScenarioValue(const Column<T>& column, const char* name,
                                         const Context& context) {
-  ARGOVERSE2_ASSIGN_OR_RETURN(std::optional<T> value, ScenarioValue(column, name, context));
+  TRAJBENCH_ASSIGN_OR_RETURN(std::optional<T> value, ScenarioValue(column, name, context));
   if (!value.has_value()) return context.RowError(0, name, "null");
   return *std::move(value);
 }
@@ -163,27 +163,27 @@ absl::StatusOr<T> RowValue(const Column<T>& column, int64_t row, const char* nam
 // Fills the per-scenario fields of `scene` and returns num_timestamps.
 absl::StatusOr<int64_t> ReadScenarioColumns(const A2Columns& c, Context& context,
                                             scene::RawScene& scene) {
-  ARGOVERSE2_ASSIGN_OR_RETURN(scene.scenario_id,
-                              RequiredScenarioValue(c.scenario_id, "scenario_id", context));
+  TRAJBENCH_ASSIGN_OR_RETURN(scene.scenario_id,
+                             RequiredScenarioValue(c.scenario_id, "scenario_id", context));
   context.where = absl::StrCat(context.where, " (scenario ", scene.scenario_id, ")");
-  ARGOVERSE2_ASSIGN_OR_RETURN(scene.a2.start_timestamp_ns,
-                              RequiredScenarioValue(c.start_timestamp, "start_timestamp", context));
-  ARGOVERSE2_ASSIGN_OR_RETURN(scene.a2.end_timestamp_ns,
-                              RequiredScenarioValue(c.end_timestamp, "end_timestamp", context));
-  ARGOVERSE2_ASSIGN_OR_RETURN(const int64_t num_timestamps,
-                              RequiredScenarioValue(c.num_timestamps, "num_timestamps", context));
+  TRAJBENCH_ASSIGN_OR_RETURN(scene.a2.start_timestamp_ns,
+                             RequiredScenarioValue(c.start_timestamp, "start_timestamp", context));
+  TRAJBENCH_ASSIGN_OR_RETURN(scene.a2.end_timestamp_ns,
+                             RequiredScenarioValue(c.end_timestamp, "end_timestamp", context));
+  TRAJBENCH_ASSIGN_OR_RETURN(const int64_t num_timestamps,
+                             RequiredScenarioValue(c.num_timestamps, "num_timestamps", context));
   if (num_timestamps < 1 || num_timestamps > kA2MaxTimestamps) {
     return context.RowError(0, "num_timestamps",
                             absl::StrCat(num_timestamps, " is not in [1, ", kA2MaxTimestamps, "]"));
   }
-  ARGOVERSE2_ASSIGN_OR_RETURN(scene.map_name, RequiredScenarioValue(c.city, "city", context));
+  TRAJBENCH_ASSIGN_OR_RETURN(scene.map_name, RequiredScenarioValue(c.city, "city", context));
   if (c.map_id.has_value()) {
-    ARGOVERSE2_ASSIGN_OR_RETURN(std::optional<int64_t> map_id,
-                                ScenarioValue(*c.map_id, "map_id", context));
+    TRAJBENCH_ASSIGN_OR_RETURN(std::optional<int64_t> map_id,
+                               ScenarioValue(*c.map_id, "map_id", context));
     if (map_id.has_value()) scene.a2.map_id = static_cast<uint64_t>(*map_id);
   }
   if (c.slice_id.has_value()) {
-    ARGOVERSE2_ASSIGN_OR_RETURN(scene.a2.slice_id, ScenarioValue(*c.slice_id, "slice_id", context));
+    TRAJBENCH_ASSIGN_OR_RETURN(scene.a2.slice_id, ScenarioValue(*c.slice_id, "slice_id", context));
   }
   scene.timestamps_seconds =
       A2TimestampsSeconds(scene.a2.start_timestamp_ns, scene.a2.end_timestamp_ns, num_timestamps);
@@ -194,20 +194,20 @@ absl::StatusOr<int64_t> ReadScenarioColumns(const A2Columns& c, Context& context
 absl::Status AddRow(const A2Columns& c, int64_t row, int64_t num_timestamps, const Context& context,
                     std::unordered_map<std::string, int>& track_index,
                     std::vector<std::vector<int64_t>>& state_rows, scene::RawScene& scene) {
-  ARGOVERSE2_ASSIGN_OR_RETURN(std::string track_id, RowValue(c.track_id, row, "track_id", context));
-  ARGOVERSE2_ASSIGN_OR_RETURN(std::string type,
-                              RowValue(c.object_type, row, "object_type", context));
-  ARGOVERSE2_ASSIGN_OR_RETURN(int64_t category,
-                              RowValue(c.object_category, row, "object_category", context));
-  ARGOVERSE2_ASSIGN_OR_RETURN(int64_t step, RowValue(c.timestep, row, "timestep", context));
-  ARGOVERSE2_ASSIGN_OR_RETURN(bool observed, RowValue(c.observed, row, "observed", context));
+  TRAJBENCH_ASSIGN_OR_RETURN(std::string track_id, RowValue(c.track_id, row, "track_id", context));
+  TRAJBENCH_ASSIGN_OR_RETURN(std::string type,
+                             RowValue(c.object_type, row, "object_type", context));
+  TRAJBENCH_ASSIGN_OR_RETURN(int64_t category,
+                             RowValue(c.object_category, row, "object_category", context));
+  TRAJBENCH_ASSIGN_OR_RETURN(int64_t step, RowValue(c.timestep, row, "timestep", context));
+  TRAJBENCH_ASSIGN_OR_RETURN(bool observed, RowValue(c.observed, row, "observed", context));
   scene::RawState state;
   state.valid = true;
-  ARGOVERSE2_ASSIGN_OR_RETURN(state.x, RowValue(c.position_x, row, "position_x", context));
-  ARGOVERSE2_ASSIGN_OR_RETURN(state.y, RowValue(c.position_y, row, "position_y", context));
-  ARGOVERSE2_ASSIGN_OR_RETURN(state.heading, RowValue(c.heading, row, "heading", context));
-  ARGOVERSE2_ASSIGN_OR_RETURN(state.vx, RowValue(c.velocity_x, row, "velocity_x", context));
-  ARGOVERSE2_ASSIGN_OR_RETURN(state.vy, RowValue(c.velocity_y, row, "velocity_y", context));
+  TRAJBENCH_ASSIGN_OR_RETURN(state.x, RowValue(c.position_x, row, "position_x", context));
+  TRAJBENCH_ASSIGN_OR_RETURN(state.y, RowValue(c.position_y, row, "position_y", context));
+  TRAJBENCH_ASSIGN_OR_RETURN(state.heading, RowValue(c.heading, row, "heading", context));
+  TRAJBENCH_ASSIGN_OR_RETURN(state.vx, RowValue(c.velocity_x, row, "velocity_x", context));
+  TRAJBENCH_ASSIGN_OR_RETURN(state.vy, RowValue(c.velocity_y, row, "velocity_y", context));
   if (category < std::numeric_limits<int32_t>::min() ||
       category > std::numeric_limits<int32_t>::max()) {
     return context.RowError(row, "object_category", absl::StrCat(category, " is not an int32"));
@@ -281,19 +281,19 @@ std::string Infix(const std::string& name, const std::string& prefix, const std:
 absl::StatusOr<scene::RawScene> RawSceneFromA2Table(const ParquetTable& table, scene::RawMap map) {
   Context context{table.source};
   if (table.num_rows <= 0) return context.Error("no rows");
-  ARGOVERSE2_ASSIGN_OR_RETURN(const A2Columns columns, ReadColumns(table, context));
+  TRAJBENCH_ASSIGN_OR_RETURN(const A2Columns columns, ReadColumns(table, context));
   scene::RawScene scene;
   scene.dataset = scene::DatasetId::kArgoverse2;
   scene.current_step = kA2CurrentStep;
-  ARGOVERSE2_ASSIGN_OR_RETURN(const int64_t num_timestamps,
-                              ReadScenarioColumns(columns, context, scene));
-  ARGOVERSE2_ASSIGN_OR_RETURN(
+  TRAJBENCH_ASSIGN_OR_RETURN(const int64_t num_timestamps,
+                             ReadScenarioColumns(columns, context, scene));
+  TRAJBENCH_ASSIGN_OR_RETURN(
       const std::string focal_track_id,
       RequiredScenarioValue(columns.focal_track_id, "focal_track_id", context));
   std::unordered_map<std::string, int> track_index;
   std::vector<std::vector<int64_t>> state_rows;
   for (int64_t row = 0; row < table.num_rows; ++row) {
-    ARGOVERSE2_RETURN_IF_ERROR(
+    TRAJBENCH_RETURN_IF_ERROR(
         AddRow(columns, row, num_timestamps, context, track_index, state_rows, scene));
   }
   scene.ego_track_index = FindTrack(scene, "AV");
@@ -303,14 +303,14 @@ absl::StatusOr<scene::RawScene> RawSceneFromA2Table(const ParquetTable& table, s
                             absl::StrCat("'", focal_track_id, "' names no track"));
   }
   scene.map = std::move(map);
-  ARGOVERSE2_RETURN_IF_ERROR(scene::ValidateRawScene(scene));
+  TRAJBENCH_RETURN_IF_ERROR(scene::ValidateRawScene(scene));
   return scene;
 }
 
 absl::StatusOr<scene::RawScene> ReadA2Scenario(const std::string& parquet_path,
                                                const std::string& map_path) {
-  ARGOVERSE2_ASSIGN_OR_RETURN(ParquetTable table, ReadParquetFile(parquet_path));
-  ARGOVERSE2_ASSIGN_OR_RETURN(scene::RawMap map, ReadA2MapJson(map_path));
+  TRAJBENCH_ASSIGN_OR_RETURN(ParquetTable table, ReadParquetFile(parquet_path));
+  TRAJBENCH_ASSIGN_OR_RETURN(scene::RawMap map, ReadA2MapJson(map_path));
   return RawSceneFromA2Table(table, std::move(map));
 }
 
@@ -342,7 +342,7 @@ absl::StatusOr<scene::RawScene> ReadA2ScenarioDir(const std::string& dir) {
                                                    map_files[0], " name different scenarios"));
   }
   const std::filesystem::path base(dir);
-  ARGOVERSE2_ASSIGN_OR_RETURN(
+  TRAJBENCH_ASSIGN_OR_RETURN(
       scene::RawScene scene,
       ReadA2Scenario((base / scenario_files[0]).string(), (base / map_files[0]).string()));
   if (scene.scenario_id != id) {

@@ -14,7 +14,7 @@
 #include "datasets/argoverse2/a2_time_axis.h"
 #include "datasets/argoverse2/a2_track_id.h"
 #include "datasets/argoverse2/parquet_writer.h"
-#include "datasets/argoverse2/status_macros.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::argoverse2 {
 namespace {
@@ -87,7 +87,7 @@ absl::Status CheckA2Writable(const scene::RawScene& scene) {
       id.find('\0') != std::string::npos) {
     return Unwritable(scene, "the scenario id is not usable as a file name");
   }
-  ARGOVERSE2_RETURN_IF_ERROR(scene::ValidateRawScene(scene));
+  TRAJBENCH_RETURN_IF_ERROR(scene::ValidateRawScene(scene));
   if (scene.current_step != kA2CurrentStep) {
     return Unwritable(
         scene, absl::StrCat("current_step ", scene.current_step, " is not ", kA2CurrentStep));
@@ -117,7 +117,7 @@ absl::Status CheckA2Writable(const scene::RawScene& scene) {
                       "dynamic_map_states)");
   }
   for (int i = 0; i < static_cast<int>(scene.tracks.size()); ++i) {
-    ARGOVERSE2_RETURN_IF_ERROR(CheckTrack(scene, i));
+    TRAJBENCH_RETURN_IF_ERROR(CheckTrack(scene, i));
   }
   if (absl::Status map = CheckA2MapEncodable(scene.map); !map.ok()) {
     return Unwritable(scene, absl::StrCat("map: ", map.message()));
@@ -186,7 +186,7 @@ ParquetTable A2TableFromRawScene(const scene::RawScene& scene) {
 }
 
 absl::Status WriteA2ScenarioDir(const scene::RawScene& scene, const std::string& out_dir) {
-  ARGOVERSE2_RETURN_IF_ERROR(CheckA2Writable(scene));
+  TRAJBENCH_RETURN_IF_ERROR(CheckA2Writable(scene));
   const std::filesystem::path dir = std::filesystem::path(out_dir) / scene.scenario_id;
   std::error_code error;
   std::filesystem::create_directories(dir, error);
@@ -198,7 +198,7 @@ absl::Status WriteA2ScenarioDir(const scene::RawScene& scene, const std::string&
       (dir / absl::StrCat("scenario_", scene.scenario_id, ".parquet")).string();
   const std::string map_path =
       (dir / absl::StrCat("log_map_archive_", scene.scenario_id, ".json")).string();
-  ARGOVERSE2_RETURN_IF_ERROR(WriteParquetFile(A2TableFromRawScene(scene), parquet_path));
+  TRAJBENCH_RETURN_IF_ERROR(WriteParquetFile(A2TableFromRawScene(scene), parquet_path));
   return WriteTextFile(EncodeA2MapJson(scene.map), map_path);
 }
 

@@ -6,8 +6,8 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "datasets/argoverse2/byte_reader.h"
-#include "datasets/argoverse2/status_macros.h"
 #include "datasets/argoverse2/thrift_struct.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::argoverse2 {
 namespace {
@@ -31,7 +31,7 @@ absl::StatusOr<std::vector<PageLocation>> ListPages(std::span<const uint8_t> fil
   while (reader.remaining() > 0) {
     PageLocation page;
     page.header_offset = reader.offset();
-    ARGOVERSE2_ASSIGN_OR_RETURN(page.header, ParsePageHeader(reader));
+    TRAJBENCH_ASSIGN_OR_RETURN(page.header, ParsePageHeader(reader));
     page.payload_offset = reader.offset();
     const int32_t payload = page.header.compressed_page_size;
     if (static_cast<size_t>(payload) > reader.remaining()) {
@@ -39,7 +39,7 @@ absl::StatusOr<std::vector<PageLocation>> ListPages(std::span<const uint8_t> fil
                                               payload, " bytes at offset ", page.payload_offset,
                                               " runs past the chunk end at offset ", start + size));
     }
-    ARGOVERSE2_RETURN_IF_ERROR(reader.Skip(static_cast<size_t>(payload)));
+    TRAJBENCH_RETURN_IF_ERROR(reader.Skip(static_cast<size_t>(payload)));
     switch (page.header.type) {
       case PageType::kDictionaryPage:
         if (!pages.empty()) {

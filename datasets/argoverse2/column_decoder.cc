@@ -12,7 +12,7 @@
 #include "datasets/argoverse2/level_decoder.h"
 #include "datasets/argoverse2/plain_decoder.h"
 #include "datasets/argoverse2/rle_hybrid.h"
-#include "datasets/argoverse2/status_macros.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::argoverse2 {
 namespace {
@@ -60,14 +60,14 @@ absl::Status ReadPlain(PlainDecoder& decoder, size_t count, std::vector<std::str
 absl::Status ReadRleBooleans(std::span<const uint8_t> data, uint64_t offset, size_t count,
                              std::vector<uint32_t>& scratch, std::vector<bool>& out) {
   ByteReader reader(data, offset);
-  ARGOVERSE2_ASSIGN_OR_RETURN(const uint32_t length, reader.ReadFixed32());
+  TRAJBENCH_ASSIGN_OR_RETURN(const uint32_t length, reader.ReadFixed32());
   if (length > reader.remaining()) {
     return absl::DataLossError(absl::StrCat("offset ", offset, ": RLE booleans of ", length,
                                             " bytes, only ", reader.remaining(), " remain"));
   }
   scratch.resize(count);
   RleHybridDecoder decoder(data.subspan(4, length), 1, offset + 4);
-  ARGOVERSE2_RETURN_IF_ERROR(decoder.Decode(scratch));
+  TRAJBENCH_RETURN_IF_ERROR(decoder.Decode(scratch));
   out.reserve(out.size() + count);
   for (const uint32_t bit : scratch) out.push_back(bit != 0);
   return absl::OkStatus();
@@ -141,7 +141,7 @@ absl::Status ColumnDecoder::AddDictionaryPage(const PageHeader& header,
     return absl::DataLossError(absl::StrCat("offset ", offset, ": second dictionary page"));
   }
   PlainDecoder decoder(page, offset);
-  ARGOVERSE2_RETURN_IF_ERROR(std::visit(
+  TRAJBENCH_RETURN_IF_ERROR(std::visit(
       [&](auto& dictionary) {
         dictionary.clear();
         return ReadPlain(decoder, static_cast<size_t>(dict.num_values), dictionary);
@@ -180,18 +180,18 @@ absl::Status ColumnDecoder::AddDataPage(const PageHeader& header, std::span<cons
                                               repetition_bytes + definition_bytes,
                                               " bytes in a page of ", page.size()));
     }
-    ARGOVERSE2_RETURN_IF_ERROR(DecodeLevelsV2(page.subspan(0, repetition_bytes), offset,
-                                              layout_.max_repetition_level, repetition_levels_));
-    ARGOVERSE2_RETURN_IF_ERROR(DecodeLevelsV2(page.subspan(repetition_bytes, definition_bytes),
-                                              offset + repetition_bytes,
-                                              layout_.max_definition_level, definition_levels_));
+    TRAJBENCH_RETURN_IF_ERROR(DecodeLevelsV2(page.subspan(0, repetition_bytes), offset,
+                                             layout_.max_repetition_level, repetition_levels_));
+    TRAJBENCH_RETURN_IF_ERROR(DecodeLevelsV2(page.subspan(repetition_bytes, definition_bytes),
+                                             offset + repetition_bytes,
+                                             layout_.max_definition_level, definition_levels_));
     position = repetition_bytes + definition_bytes;
   } else {
     const DataPageHeader& h = *header.data_page_header;
-    ARGOVERSE2_ASSIGN_OR_RETURN(const size_t repetition_bytes,
-                                DecodeLevelsV1(page, offset, h.repetition_level_encoding,
-                                               layout_.max_repetition_level, repetition_levels_));
-    ARGOVERSE2_ASSIGN_OR_RETURN(
+    TRAJBENCH_ASSIGN_OR_RETURN(const size_t repetition_bytes,
+                               DecodeLevelsV1(page, offset, h.repetition_level_encoding,
+                                              layout_.max_repetition_level, repetition_levels_));
+    TRAJBENCH_ASSIGN_OR_RETURN(
         const size_t definition_bytes,
         DecodeLevelsV1(page.subspan(repetition_bytes), offset + repetition_bytes,
                        h.definition_level_encoding, layout_.max_definition_level,
@@ -224,7 +224,7 @@ absl::Status ColumnDecoder::AddDataPage(const PageHeader& header, std::span<cons
         if (!layout_.is_list && present == count) {
           // No nulls: the values go straight into the column.
           const size_t before = values.size();
-          ARGOVERSE2_RETURN_IF_ERROR(DecodeValues(encoding, data, data_offset, present, values));
+          TRAJBENCH_RETURN_IF_ERROR(DecodeValues(encoding, data, data_offset, present, values));
           if (values.size() - before != present) {
             return absl::DataLossError(absl::StrCat("offset ", data_offset, ": decoded ",
                                                     values.size() - before, " values for ", present,
@@ -237,7 +237,7 @@ absl::Status ColumnDecoder::AddDataPage(const PageHeader& header, std::span<cons
         }
         auto& decoded = std::get<Vector>(scratch_);
         decoded.clear();
-        ARGOVERSE2_RETURN_IF_ERROR(DecodeValues(encoding, data, data_offset, present, decoded));
+        TRAJBENCH_RETURN_IF_ERROR(DecodeValues(encoding, data, data_offset, present, decoded));
         if (decoded.size() != present) {
           return absl::DataLossError(absl::StrCat("offset ", data_offset, ": decoded ",
                                                   decoded.size(), " values for ", present,
@@ -265,8 +265,7 @@ absl::Status ColumnDecoder::DecodeValues(Encoding encoding, std::span<const uint
       }
       const auto& dictionary = std::get<std::vector<T>>(dictionary_);
       indices_.resize(count);
-      ARGOVERSE2_RETURN_IF_ERROR(
-          DecodeDictionaryIndices(data, offset, dictionary.size(), indices_));
+      TRAJBENCH_RETURN_IF_ERROR(DecodeDictionaryIndices(data, offset, dictionary.size(), indices_));
       out.reserve(out.size() + count);
       for (const uint32_t index : indices_) out.push_back(dictionary[index]);
       return absl::OkStatus();
@@ -281,7 +280,7 @@ absl::Status ColumnDecoder::DecodeValues(Encoding encoding, std::span<const uint
         return DecodeDeltaBinaryPacked(data, offset, count, out).status();
       } else if constexpr (std::is_same_v<T, int32_t>) {
         std::vector<int64_t> wide;
-        ARGOVERSE2_RETURN_IF_ERROR(DecodeDeltaBinaryPacked(data, offset, count, wide).status());
+        TRAJBENCH_RETURN_IF_ERROR(DecodeDeltaBinaryPacked(data, offset, count, wide).status());
         out.reserve(out.size() + count);
         for (const int64_t value : wide) {
           out.push_back(static_cast<int32_t>(static_cast<uint32_t>(value)));

@@ -4,7 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "datasets/argoverse2/byte_reader.h"
-#include "datasets/argoverse2/status_macros.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::argoverse2 {
 namespace {
@@ -32,10 +32,10 @@ uint64_t Unpack(std::span<const uint8_t> packed, size_t index, int bit_width) {
 absl::StatusOr<size_t> DecodeBinaryPacked(std::span<const uint8_t> data, uint64_t base_offset,
                                           size_t count, std::vector<int64_t>& out) {
   ByteReader reader(data, base_offset);
-  ARGOVERSE2_ASSIGN_OR_RETURN(const uint64_t block_size, reader.ReadUleb128());
-  ARGOVERSE2_ASSIGN_OR_RETURN(const uint64_t miniblocks, reader.ReadUleb128());
-  ARGOVERSE2_ASSIGN_OR_RETURN(const uint64_t total, reader.ReadUleb128());
-  ARGOVERSE2_ASSIGN_OR_RETURN(const int64_t first, reader.ReadZigZag());
+  TRAJBENCH_ASSIGN_OR_RETURN(const uint64_t block_size, reader.ReadUleb128());
+  TRAJBENCH_ASSIGN_OR_RETURN(const uint64_t miniblocks, reader.ReadUleb128());
+  TRAJBENCH_ASSIGN_OR_RETURN(const uint64_t total, reader.ReadUleb128());
+  TRAJBENCH_ASSIGN_OR_RETURN(const int64_t first, reader.ReadZigZag());
   if (block_size == 0 || block_size % 128 != 0 || block_size > kMaxBlockSize) {
     return absl::DataLossError(absl::StrCat("offset ", base_offset,
                                             ": DELTA_BINARY_PACKED block size ", block_size,
@@ -147,9 +147,9 @@ absl::StatusOr<size_t> DecodeDeltaByteArray(std::span<const uint8_t> data, uint6
                         absl::StrCat("DELTA_BYTE_ARRAY prefix lengths: ", used.status().message()));
   }
   std::vector<std::string> suffixes;
-  ARGOVERSE2_ASSIGN_OR_RETURN(const size_t suffix_bytes,
-                              DecodeLengthByteArray(data.subspan(*used), base_offset + *used, count,
-                                                    suffixes, "DELTA_BYTE_ARRAY suffixes"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const size_t suffix_bytes,
+                             DecodeLengthByteArray(data.subspan(*used), base_offset + *used, count,
+                                                   suffixes, "DELTA_BYTE_ARRAY suffixes"));
   const size_t start = out.size();
   out.reserve(start + count);
   size_t previous_size = 0;

@@ -2,7 +2,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "datasets/argoverse2/rle_hybrid.h"
-#include "datasets/argoverse2/status_macros.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::argoverse2 {
 
@@ -19,7 +19,7 @@ absl::Status DecodeDictionaryIndices(std::span<const uint8_t> data, uint64_t bas
         absl::StrCat("offset ", base_offset, ": dictionary index bit width ", bit_width));
   }
   RleHybridDecoder decoder(data.subspan(1), bit_width, base_offset + 1);
-  ARGOVERSE2_RETURN_IF_ERROR(decoder.Decode(out));
+  TRAJBENCH_RETURN_IF_ERROR(decoder.Decode(out));
   for (size_t i = 0; i < out.size(); ++i) {
     if (out[i] >= dictionary_size) {
       return absl::DataLossError(absl::StrCat("offset ", base_offset, ": dictionary index ", i,

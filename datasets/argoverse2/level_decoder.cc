@@ -6,7 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "datasets/argoverse2/byte_reader.h"
 #include "datasets/argoverse2/rle_hybrid.h"
-#include "datasets/argoverse2/status_macros.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::argoverse2 {
 namespace {
@@ -18,7 +18,7 @@ absl::Status DecodeHybrid(std::span<const uint8_t> data, uint64_t base_offset, i
   }
   const int bit_width = std::bit_width(static_cast<unsigned>(max_level));
   RleHybridDecoder decoder(data, bit_width, base_offset);
-  ARGOVERSE2_RETURN_IF_ERROR(decoder.Decode(out));
+  TRAJBENCH_RETURN_IF_ERROR(decoder.Decode(out));
   const auto above = std::find_if(out.begin(), out.end(), [max_level](uint32_t level) {
     return level > static_cast<uint32_t>(max_level);
   });
@@ -43,13 +43,12 @@ absl::StatusOr<size_t> DecodeLevelsV1(std::span<const uint8_t> data, uint64_t ba
         "offset ", base_offset, ": unsupported level encoding ", EncodingName(encoding)));
   }
   ByteReader reader(data, base_offset);
-  ARGOVERSE2_ASSIGN_OR_RETURN(const uint32_t length, reader.ReadFixed32());
+  TRAJBENCH_ASSIGN_OR_RETURN(const uint32_t length, reader.ReadFixed32());
   if (length > reader.remaining()) {
     return absl::DataLossError(absl::StrCat("offset ", base_offset, ": levels of ", length,
                                             " bytes, only ", reader.remaining(), " remain"));
   }
-  ARGOVERSE2_RETURN_IF_ERROR(
-      DecodeHybrid(data.subspan(4, length), base_offset + 4, max_level, out));
+  TRAJBENCH_RETURN_IF_ERROR(DecodeHybrid(data.subspan(4, length), base_offset + 4, max_level, out));
   return size_t{4} + length;
 }
 

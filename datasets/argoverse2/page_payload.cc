@@ -2,7 +2,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "datasets/argoverse2/page_decompression.h"
-#include "datasets/argoverse2/status_macros.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::argoverse2 {
 
@@ -25,7 +25,7 @@ absl::StatusOr<std::vector<uint8_t>> ReadUncompressedPage(std::span<const uint8_
   const size_t levels = static_cast<size_t>(v2.repetition_levels_byte_length) +
                         static_cast<size_t>(v2.definition_levels_byte_length);
   const int64_t values_size = int64_t{header.uncompressed_page_size} - static_cast<int64_t>(levels);
-  ARGOVERSE2_ASSIGN_OR_RETURN(
+  TRAJBENCH_ASSIGN_OR_RETURN(
       std::vector<uint8_t> values,
       DecompressPage(v2.is_compressed ? codec : CompressionCodec::kUncompressed,
                      payload.subspan(levels), values_size, page.payload_offset + levels));

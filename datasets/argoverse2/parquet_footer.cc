@@ -6,7 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "datasets/argoverse2/byte_reader.h"
-#include "datasets/argoverse2/status_macros.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::argoverse2 {
 namespace {
@@ -115,17 +115,17 @@ absl::StatusOr<FileMetaData> ParseFooter(std::span<const uint8_t> file) {
     return Invalid(absl::StrCat("offset ", tail, ": trailing magic is not PAR1"));
   }
   ByteReader length_reader(file.subspan(tail - 4, 4), tail - 4);
-  ARGOVERSE2_ASSIGN_OR_RETURN(const uint32_t length, length_reader.ReadFixed32());
+  TRAJBENCH_ASSIGN_OR_RETURN(const uint32_t length, length_reader.ReadFixed32());
   const size_t max_length = tail - 4 - kMagicSize;
   if (length == 0 || length > max_length) {
     return Invalid(
         absl::StrCat("offset ", tail - 4, ": footer length ", length, " outside 1..", max_length));
   }
   const size_t begin = tail - 4 - length;
-  ARGOVERSE2_ASSIGN_OR_RETURN(FileMetaData meta,
-                              ParseFileMetaData(file.subspan(begin, length), begin));
-  ARGOVERSE2_ASSIGN_OR_RETURN(const size_t leaves, CountLeaves(meta.schema));
-  ARGOVERSE2_RETURN_IF_ERROR(CheckRowGroups(meta, leaves, kMagicSize, static_cast<int64_t>(begin)));
+  TRAJBENCH_ASSIGN_OR_RETURN(FileMetaData meta,
+                             ParseFileMetaData(file.subspan(begin, length), begin));
+  TRAJBENCH_ASSIGN_OR_RETURN(const size_t leaves, CountLeaves(meta.schema));
+  TRAJBENCH_RETURN_IF_ERROR(CheckRowGroups(meta, leaves, kMagicSize, static_cast<int64_t>(begin)));
   return meta;
 }
 

@@ -10,7 +10,7 @@
 #include "datasets/argoverse2/file_bytes.h"
 #include "datasets/argoverse2/page_payload.h"
 #include "datasets/argoverse2/parquet_footer.h"
-#include "datasets/argoverse2/status_macros.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::argoverse2 {
 namespace {
@@ -27,9 +27,9 @@ absl::Status DecodeChunk(std::span<const uint8_t> file, const ColumnLayout& layo
                                             ", the schema says ",
                                             PhysicalTypeName(layout.physical_type)));
   }
-  ARGOVERSE2_ASSIGN_OR_RETURN(const std::vector<PageLocation> pages,
-                              ListColumnChunkPages(file, meta));
-  ARGOVERSE2_RETURN_IF_ERROR(decoder.BeginChunk(num_rows, meta.num_values));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<PageLocation> pages,
+                             ListColumnChunkPages(file, meta));
+  TRAJBENCH_RETURN_IF_ERROR(decoder.BeginChunk(num_rows, meta.num_values));
   for (size_t p = 0; p < pages.size(); ++p) {
     const PageLocation& page = pages[p];
     if (page.header.type == PageType::kIndexPage) continue;
@@ -90,7 +90,7 @@ const ParquetColumn* ParquetTable::Find(const std::string& name) const {
 
 absl::StatusOr<ParquetTable> ParseParquet(std::span<const uint8_t> file,
                                           const std::string& source) {
-  ARGOVERSE2_ASSIGN_OR_RETURN(const FileMetaData meta, ParseParquetFooter(file, source));
+  TRAJBENCH_ASSIGN_OR_RETURN(const FileMetaData meta, ParseParquetFooter(file, source));
   absl::StatusOr<std::vector<ColumnLayout>> layouts = ResolveColumnLayouts(meta.schema);
   if (!layouts.ok()) return Prefixed(layouts.status(), source);
   std::vector<ColumnDecoder> decoders;
@@ -121,14 +121,14 @@ absl::StatusOr<ParquetTable> ParseParquet(std::span<const uint8_t> file,
 }
 
 absl::StatusOr<ParquetTable> ReadParquetFile(const std::string& path) {
-  ARGOVERSE2_ASSIGN_OR_RETURN(const std::vector<uint8_t> bytes, ReadFileBytes(path));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<uint8_t> bytes, ReadFileBytes(path));
   return ParseParquet(bytes, path);
 }
 
 absl::StatusOr<std::vector<std::optional<std::string>>> StringColumn(const ParquetTable& table,
                                                                      const std::string& name) {
-  ARGOVERSE2_ASSIGN_OR_RETURN(const auto* values,
-                              FlatValues<std::string>(table, name, "BYTE_ARRAY"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const auto* values,
+                             FlatValues<std::string>(table, name, "BYTE_ARRAY"));
   return WithNulls<std::string>(*values, table.Find(name)->is_null);
 }
 
@@ -138,8 +138,8 @@ absl::StatusOr<std::vector<std::optional<double>>> DoubleColumn(const ParquetTab
   if (column != nullptr && !column->is_list && column->physical_type == PhysicalType::kFloat) {
     return WithNulls<double>(std::get<std::vector<float>>(column->values), column->is_null);
   }
-  ARGOVERSE2_ASSIGN_OR_RETURN(const auto* values,
-                              FlatValues<double>(table, name, "DOUBLE or FLOAT"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const auto* values,
+                             FlatValues<double>(table, name, "DOUBLE or FLOAT"));
   return WithNulls<double>(*values, column->is_null);
 }
 
@@ -149,14 +149,14 @@ absl::StatusOr<std::vector<std::optional<int64_t>>> Int64Column(const ParquetTab
   if (column != nullptr && !column->is_list && column->physical_type == PhysicalType::kInt32) {
     return WithNulls<int64_t>(std::get<std::vector<int32_t>>(column->values), column->is_null);
   }
-  ARGOVERSE2_ASSIGN_OR_RETURN(const auto* values,
-                              FlatValues<int64_t>(table, name, "INT64 or INT32"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const auto* values,
+                             FlatValues<int64_t>(table, name, "INT64 or INT32"));
   return WithNulls<int64_t>(*values, column->is_null);
 }
 
 absl::StatusOr<std::vector<std::optional<bool>>> BoolColumn(const ParquetTable& table,
                                                             const std::string& name) {
-  ARGOVERSE2_ASSIGN_OR_RETURN(const auto* values, FlatValues<bool>(table, name, "BOOLEAN"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const auto* values, FlatValues<bool>(table, name, "BOOLEAN"));
   return WithNulls<bool>(*values, table.Find(name)->is_null);
 }
 

@@ -15,8 +15,8 @@
 #include <variant>
 
 #include "absl/strings/str_cat.h"
-#include "datasets/argoverse2/status_macros.h"
 #include "datasets/argoverse2/thrift_compact_writer.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::argoverse2 {
 namespace {
@@ -152,7 +152,7 @@ absl::Status ValidateTable(const ParquetTable& table) {
   }
   std::set<std::string> names;
   for (const ParquetColumn& column : table.columns) {
-    ARGOVERSE2_RETURN_IF_ERROR(ValidateColumn(table, column));
+    TRAJBENCH_RETURN_IF_ERROR(ValidateColumn(table, column));
     if (!names.insert(column.name).second) {
       return ColumnError(table, column, "duplicate column name");
     }
@@ -351,7 +351,7 @@ absl::StatusOr<ChunkRecord> AppendColumnChunk(const ParquetTable& table,
   header.WriteI32Field(4, static_cast<int32_t>(Encoding::kRle));
   header.EndStruct();
   header.EndStruct();
-  ARGOVERSE2_ASSIGN_OR_RETURN(const std::vector<uint8_t> header_bytes, header.Finish());
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<uint8_t> header_bytes, header.Finish());
 
   ChunkRecord record;
   record.data_page_offset = static_cast<int64_t>(file.size());
@@ -450,7 +450,7 @@ ParquetColumn MakeFlatColumn(std::string name, const std::vector<std::optional<R
 
 absl::StatusOr<std::vector<uint8_t>> EncodeParquet(const ParquetTable& table,
                                                    const ParquetWriteOptions& options) {
-  ARGOVERSE2_RETURN_IF_ERROR(ValidateTable(table));
+  TRAJBENCH_RETURN_IF_ERROR(ValidateTable(table));
   if (options.codec != CompressionCodec::kUncompressed &&
       options.codec != CompressionCodec::kSnappy) {
     return absl::InvalidArgumentError(absl::StrCat(SourceName(table), ": codec ",
@@ -466,8 +466,8 @@ absl::StatusOr<std::vector<uint8_t>> EncodeParquet(const ParquetTable& table,
   for (size_t c = 0; c < table.columns.size(); ++c) {
     const ParquetColumn& column = table.columns[c];
     AppendColumnSchema(column, schema, paths[c]);
-    ARGOVERSE2_ASSIGN_OR_RETURN(ChunkRecord record,
-                                AppendColumnChunk(table, column, options.codec, file));
+    TRAJBENCH_ASSIGN_OR_RETURN(ChunkRecord record,
+                               AppendColumnChunk(table, column, options.codec, file));
     total_byte_size += record.uncompressed_size;
     records.push_back(record);
   }
@@ -489,7 +489,7 @@ absl::StatusOr<std::vector<uint8_t>> EncodeParquet(const ParquetTable& table,
   meta.EndStruct();
   meta.WriteStringField(6, options.created_by);
   meta.EndStruct();
-  ARGOVERSE2_ASSIGN_OR_RETURN(const std::vector<uint8_t> footer, meta.Finish());
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<uint8_t> footer, meta.Finish());
   if (!FitsInt32(footer.size())) {
     return absl::InvalidArgumentError(absl::StrCat(SourceName(table), ": FileMetaData of ",
                                                    footer.size(), " bytes exceeds 32 bits"));
@@ -502,7 +502,7 @@ absl::StatusOr<std::vector<uint8_t>> EncodeParquet(const ParquetTable& table,
 
 absl::Status WriteParquetFile(const ParquetTable& table, const std::string& path,
                               const ParquetWriteOptions& options) {
-  ARGOVERSE2_ASSIGN_OR_RETURN(const std::vector<uint8_t> bytes, EncodeParquet(table, options));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<uint8_t> bytes, EncodeParquet(table, options));
   struct FileCloser {
     void operator()(std::FILE* file) const { std::fclose(file); }
   };

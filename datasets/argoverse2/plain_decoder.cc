@@ -3,7 +3,7 @@
 #include <bit>
 
 #include "absl/strings/str_cat.h"
-#include "datasets/argoverse2/status_macros.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::argoverse2 {
 
@@ -30,7 +30,7 @@ absl::Status PlainDecoder::ReadBooleans(size_t count, std::vector<bool>& out) {
   }
   for (size_t i = 0; i < count; ++i) {
     if (bit_position_ == 0) {
-      ARGOVERSE2_ASSIGN_OR_RETURN(bool_byte_, reader_.ReadByte());
+      TRAJBENCH_ASSIGN_OR_RETURN(bool_byte_, reader_.ReadByte());
     }
     out.push_back(((bool_byte_ >> bit_position_) & 1) != 0);
     bit_position_ = (bit_position_ + 1) % 8;
@@ -39,43 +39,43 @@ absl::Status PlainDecoder::ReadBooleans(size_t count, std::vector<bool>& out) {
 }
 
 absl::Status PlainDecoder::ReadInt32(size_t count, std::vector<int32_t>& out) {
-  ARGOVERSE2_RETURN_IF_ERROR(CheckFixedWidth(count, 4));
+  TRAJBENCH_RETURN_IF_ERROR(CheckFixedWidth(count, 4));
   for (size_t i = 0; i < count; ++i) {
-    ARGOVERSE2_ASSIGN_OR_RETURN(const uint32_t bits, reader_.ReadFixed32());
+    TRAJBENCH_ASSIGN_OR_RETURN(const uint32_t bits, reader_.ReadFixed32());
     out.push_back(static_cast<int32_t>(bits));
   }
   return absl::OkStatus();
 }
 
 absl::Status PlainDecoder::ReadInt64(size_t count, std::vector<int64_t>& out) {
-  ARGOVERSE2_RETURN_IF_ERROR(CheckFixedWidth(count, 8));
+  TRAJBENCH_RETURN_IF_ERROR(CheckFixedWidth(count, 8));
   for (size_t i = 0; i < count; ++i) {
-    ARGOVERSE2_ASSIGN_OR_RETURN(const uint64_t bits, reader_.ReadFixed64());
+    TRAJBENCH_ASSIGN_OR_RETURN(const uint64_t bits, reader_.ReadFixed64());
     out.push_back(static_cast<int64_t>(bits));
   }
   return absl::OkStatus();
 }
 
 absl::Status PlainDecoder::ReadFloat(size_t count, std::vector<float>& out) {
-  ARGOVERSE2_RETURN_IF_ERROR(CheckFixedWidth(count, 4));
+  TRAJBENCH_RETURN_IF_ERROR(CheckFixedWidth(count, 4));
   for (size_t i = 0; i < count; ++i) {
-    ARGOVERSE2_ASSIGN_OR_RETURN(const uint32_t bits, reader_.ReadFixed32());
+    TRAJBENCH_ASSIGN_OR_RETURN(const uint32_t bits, reader_.ReadFixed32());
     out.push_back(std::bit_cast<float>(bits));
   }
   return absl::OkStatus();
 }
 
 absl::Status PlainDecoder::ReadDouble(size_t count, std::vector<double>& out) {
-  ARGOVERSE2_RETURN_IF_ERROR(CheckFixedWidth(count, 8));
+  TRAJBENCH_RETURN_IF_ERROR(CheckFixedWidth(count, 8));
   for (size_t i = 0; i < count; ++i) {
-    ARGOVERSE2_ASSIGN_OR_RETURN(const double value, reader_.ReadDouble());
+    TRAJBENCH_ASSIGN_OR_RETURN(const double value, reader_.ReadDouble());
     out.push_back(value);
   }
   return absl::OkStatus();
 }
 
 absl::Status PlainDecoder::ReadByteArrays(size_t count, std::vector<std::string>& out) {
-  ARGOVERSE2_RETURN_IF_ERROR(CheckFixedWidth(count, 4));
+  TRAJBENCH_RETURN_IF_ERROR(CheckFixedWidth(count, 4));
   const size_t first = out.size();
   for (size_t i = 0; i < count; ++i) {
     const uint64_t at = reader_.offset();
@@ -98,10 +98,10 @@ absl::Status PlainDecoder::ReadFixedLenByteArrays(size_t count, int32_t type_len
     return absl::InvalidArgumentError(
         absl::StrCat("PLAIN: FIXED_LEN_BYTE_ARRAY type_length ", type_length));
   }
-  ARGOVERSE2_RETURN_IF_ERROR(CheckFixedWidth(count, static_cast<size_t>(type_length)));
+  TRAJBENCH_RETURN_IF_ERROR(CheckFixedWidth(count, static_cast<size_t>(type_length)));
   for (size_t i = 0; i < count; ++i) {
-    ARGOVERSE2_ASSIGN_OR_RETURN(const std::span<const uint8_t> bytes,
-                                reader_.ReadBytes(static_cast<size_t>(type_length)));
+    TRAJBENCH_ASSIGN_OR_RETURN(const std::span<const uint8_t> bytes,
+                               reader_.ReadBytes(static_cast<size_t>(type_length)));
     out.emplace_back(bytes.begin(), bytes.end());
   }
   return absl::OkStatus();

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "absl/strings/str_cat.h"
-#include "datasets/argoverse2/status_macros.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::argoverse2 {
 namespace {
@@ -30,7 +30,7 @@ absl::Status RleHybridDecoder::Decode(std::span<uint32_t> out) {
                                                   ": RLE/bit-packed hybrid data ends after ",
                                                   filled, " of ", out.size(), " values"));
       }
-      ARGOVERSE2_RETURN_IF_ERROR(StartRun());
+      TRAJBENCH_RETURN_IF_ERROR(StartRun());
       continue;
     }
     const size_t take =
@@ -48,7 +48,7 @@ absl::Status RleHybridDecoder::Decode(std::span<uint32_t> out) {
 
 absl::Status RleHybridDecoder::StartRun() {
   const uint64_t at = reader_.offset();
-  ARGOVERSE2_ASSIGN_OR_RETURN(const uint64_t header, reader_.ReadUleb128());
+  TRAJBENCH_ASSIGN_OR_RETURN(const uint64_t header, reader_.ReadUleb128());
   if ((header & 1) == 1) {
     const uint64_t groups = header >> 1;
     if (groups > kMaxGroups) {
@@ -66,12 +66,12 @@ absl::Status RleHybridDecoder::StartRun() {
     const uint64_t declared_bytes = groups * width;
     const size_t available =
         static_cast<size_t>(std::min<uint64_t>(declared_bytes, reader_.remaining()));
-    ARGOVERSE2_ASSIGN_OR_RETURN(packed_, reader_.ReadBytes(available));
+    TRAJBENCH_ASSIGN_OR_RETURN(packed_, reader_.ReadBytes(available));
     run_remaining_ = declared_bytes == available ? groups * 8 : available * 8 / width;
     return absl::OkStatus();
   }
   const size_t value_bytes = static_cast<size_t>((bit_width_ + 7) / 8);
-  ARGOVERSE2_ASSIGN_OR_RETURN(const std::span<const uint8_t> bytes, reader_.ReadBytes(value_bytes));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::span<const uint8_t> bytes, reader_.ReadBytes(value_bytes));
   uint64_t value = 0;
   for (size_t i = value_bytes; i > 0; --i) value = (value << 8) | bytes[i - 1];
   if ((value >> bit_width_) != 0) {

@@ -15,8 +15,8 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/str_cat.h"
-#include "datasets/argoverse2/status_macros.h"
 #include "datasets/argoverse2/thrift_compact.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::argoverse2 {
 
@@ -34,11 +34,11 @@ absl::Status CheckRequiredFields(uint64_t seen, uint64_t required, uint64_t offs
 // on_field: absl::Status(const FieldHeader&), called for every field before the stop byte.
 template <typename OnField>
 absl::Status ReadThriftStruct(CompactDecoder& decoder, OnField&& on_field) {
-  ARGOVERSE2_RETURN_IF_ERROR(decoder.BeginStruct());
+  TRAJBENCH_RETURN_IF_ERROR(decoder.BeginStruct());
   while (true) {
-    ARGOVERSE2_ASSIGN_OR_RETURN(const FieldHeader field, decoder.ReadFieldHeader());
+    TRAJBENCH_ASSIGN_OR_RETURN(const FieldHeader field, decoder.ReadFieldHeader());
     if (field.type == CompactType::kStop) break;
-    ARGOVERSE2_RETURN_IF_ERROR(on_field(field));
+    TRAJBENCH_RETURN_IF_ERROR(on_field(field));
   }
   return decoder.EndStruct();
 }

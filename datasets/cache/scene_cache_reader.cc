@@ -14,8 +14,8 @@
 #include "datasets/cache/crc32.h"
 #include "datasets/cache/scene_codec.h"
 #include "datasets/cache/scene_record.h"
-#include "datasets/cache/status_macros.h"
 #include "datasets/cache/wire.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::cache {
 
@@ -38,8 +38,8 @@ absl::StatusOr<std::unique_ptr<SceneCacheReader>> SceneCacheReader::Open(const s
     return absl::DataLossError(
         absl::StrCat("cache '", path, "': ", file_size, " bytes, too short for a scene cache"));
   }
-  CACHE_RETURN_IF_ERROR(reader->LoadLeading(file_size));
-  CACHE_RETURN_IF_ERROR(reader->LoadIndex(file_size));
+  TRAJBENCH_RETURN_IF_ERROR(reader->LoadLeading(file_size));
+  TRAJBENCH_RETURN_IF_ERROR(reader->LoadIndex(file_size));
   return reader;
 }
 
@@ -66,35 +66,35 @@ absl::Status SceneCacheReader::ReadAt(uint64_t offset, size_t size, std::string*
 
 absl::Status SceneCacheReader::LoadLeading(uint64_t file_size) {
   std::string fixed;
-  CACHE_RETURN_IF_ERROR(ReadAt(0, kLeadingFixedSize, &fixed, "leading block"));
+  TRAJBENCH_RETURN_IF_ERROR(ReadAt(0, kLeadingFixedSize, &fixed, "leading block"));
   if (std::string_view(fixed).substr(0, kCacheMagic.size()) != kCacheMagic) {
     return absl::DataLossError(absl::StrCat("cache '", path_, "': bad magic (not a scene cache)"));
   }
   WireReader in(std::string_view(fixed).substr(kCacheMagic.size()),
                 absl::StrCat("cache '", path_, "' leading block"));
-  CACHE_ASSIGN_OR_RETURN(const uint32_t version, in.ReadFixed32("format version"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const uint32_t version, in.ReadFixed32("format version"));
   if (version != kCacheFormatVersion) {
     return absl::FailedPreconditionError(absl::StrCat("cache '", path_, "': format version ",
                                                       version, ", this reader reads version ",
                                                       kCacheFormatVersion));
   }
-  CACHE_ASSIGN_OR_RETURN(const uint32_t header_size, in.ReadFixed32("header size"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const uint32_t header_size, in.ReadFixed32("header size"));
   if (header_size > kMaxHeaderBytes ||
       kLeadingFixedSize + header_size + 4 + kFooterSize > file_size) {
     return absl::DataLossError(absl::StrCat("cache '", path_, "': header size ", header_size,
                                             " does not fit a file of ", file_size, " bytes"));
   }
   std::string header;
-  CACHE_RETURN_IF_ERROR(ReadAt(kLeadingFixedSize, header_size + 4, &header, "header"));
+  TRAJBENCH_RETURN_IF_ERROR(ReadAt(kLeadingFixedSize, header_size + 4, &header, "header"));
   WireReader crc_in(std::string_view(header).substr(header_size),
                     absl::StrCat("cache '", path_, "' header"));
-  CACHE_ASSIGN_OR_RETURN(const uint32_t crc, crc_in.ReadFixed32("header crc"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const uint32_t crc, crc_in.ReadFixed32("header crc"));
   header.resize(header_size);
   if (Crc32(header) != crc) {
     return absl::DataLossError(absl::StrCat("cache '", path_, "': header checksum mismatch"));
   }
-  CACHE_ASSIGN_OR_RETURN(header_,
-                         DecodeCacheHeader(header, absl::StrCat("cache '", path_, "' header")));
+  TRAJBENCH_ASSIGN_OR_RETURN(header_,
+                             DecodeCacheHeader(header, absl::StrCat("cache '", path_, "' header")));
   header_.format_version = version;
   records_begin_ = kLeadingFixedSize + header_size + 4;
   return absl::OkStatus();
@@ -103,15 +103,15 @@ absl::Status SceneCacheReader::LoadLeading(uint64_t file_size) {
 absl::Status SceneCacheReader::LoadIndex(uint64_t file_size) {
   const uint64_t footer_offset = file_size - kFooterSize;
   std::string footer;
-  CACHE_RETURN_IF_ERROR(ReadAt(footer_offset, kFooterSize, &footer, "footer"));
+  TRAJBENCH_RETURN_IF_ERROR(ReadAt(footer_offset, kFooterSize, &footer, "footer"));
   if (std::string_view(footer).substr(kFooterSize - kFooterMagic.size()) != kFooterMagic) {
     return absl::DataLossError(
         absl::StrCat("cache '", path_, "': bad footer magic (truncated or unfinished cache)"));
   }
   WireReader footer_in(footer, absl::StrCat("cache '", path_, "' footer"));
-  CACHE_ASSIGN_OR_RETURN(const uint64_t index_offset, footer_in.ReadFixed64("index offset"));
-  CACHE_ASSIGN_OR_RETURN(const uint64_t index_size, footer_in.ReadFixed64("index size"));
-  CACHE_ASSIGN_OR_RETURN(const uint32_t index_crc, footer_in.ReadFixed32("index crc"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const uint64_t index_offset, footer_in.ReadFixed64("index offset"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const uint64_t index_size, footer_in.ReadFixed64("index size"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const uint32_t index_crc, footer_in.ReadFixed32("index crc"));
   if (index_offset < records_begin_ || index_offset > footer_offset ||
       index_size != footer_offset - index_offset) {
     return absl::DataLossError(
@@ -119,30 +119,31 @@ absl::Status SceneCacheReader::LoadIndex(uint64_t file_size) {
                      " bytes does not end at the footer (offset ", footer_offset, ")"));
   }
   std::string index;
-  CACHE_RETURN_IF_ERROR(ReadAt(index_offset, static_cast<size_t>(index_size), &index, "index"));
+  TRAJBENCH_RETURN_IF_ERROR(ReadAt(index_offset, static_cast<size_t>(index_size), &index, "index"));
   if (Crc32(index) != index_crc) {
     return absl::DataLossError(absl::StrCat("cache '", path_, "': index checksum mismatch"));
   }
   WireReader in(index, absl::StrCat("cache '", path_, "' index"));
   // Every entry takes at least 4 bytes (id length, offset, two sizes).
-  CACHE_ASSIGN_OR_RETURN(const size_t num_scenes, in.ReadCount(in.remaining() / 4, "scene count"));
-  CACHE_ASSIGN_OR_RETURN(const size_t num_reasons,
-                         in.ReadCount(in.remaining() / 2, "drop reason count"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const size_t num_scenes,
+                             in.ReadCount(in.remaining() / 4, "scene count"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const size_t num_reasons,
+                             in.ReadCount(in.remaining() / 2, "drop reason count"));
   for (size_t r = 0; r < num_reasons; ++r) {
-    CACHE_ASSIGN_OR_RETURN(std::string reason, in.ReadString(kMaxIdBytes, "drop reason"));
-    CACHE_ASSIGN_OR_RETURN(const int64_t count, in.ReadSignedVarint("drop count"));
+    TRAJBENCH_ASSIGN_OR_RETURN(std::string reason, in.ReadString(kMaxIdBytes, "drop reason"));
+    TRAJBENCH_ASSIGN_OR_RETURN(const int64_t count, in.ReadSignedVarint("drop count"));
     header_.dropped[std::move(reason)] = count;
   }
   entries_.resize(num_scenes);
   uint64_t expected_offset = records_begin_;
   for (size_t i = 0; i < num_scenes; ++i) {
     Entry& entry = entries_[i];
-    CACHE_ASSIGN_OR_RETURN(entry.id, in.ReadString(kMaxIdBytes, "scene id"));
-    CACHE_ASSIGN_OR_RETURN(entry.offset, in.ReadVarint("record offset"));
-    CACHE_ASSIGN_OR_RETURN(const size_t input_size,
-                           in.ReadCount(std::numeric_limits<uint32_t>::max(), "input size"));
-    CACHE_ASSIGN_OR_RETURN(const size_t truth_size,
-                           in.ReadCount(std::numeric_limits<uint32_t>::max(), "truth size"));
+    TRAJBENCH_ASSIGN_OR_RETURN(entry.id, in.ReadString(kMaxIdBytes, "scene id"));
+    TRAJBENCH_ASSIGN_OR_RETURN(entry.offset, in.ReadVarint("record offset"));
+    TRAJBENCH_ASSIGN_OR_RETURN(const size_t input_size,
+                               in.ReadCount(std::numeric_limits<uint32_t>::max(), "input size"));
+    TRAJBENCH_ASSIGN_OR_RETURN(const size_t truth_size,
+                               in.ReadCount(std::numeric_limits<uint32_t>::max(), "truth size"));
     entry.input_size = static_cast<uint32_t>(input_size);
     entry.truth_size = static_cast<uint32_t>(truth_size);
     const uint64_t record_size = kRecordPrefixSize + uint64_t{entry.input_size} + entry.truth_size;
@@ -159,7 +160,7 @@ absl::Status SceneCacheReader::LoadIndex(uint64_t file_size) {
                                             expected_offset, ", the index starts at ",
                                             index_offset));
   }
-  CACHE_RETURN_IF_ERROR(in.ExpectEnd());
+  TRAJBENCH_RETURN_IF_ERROR(in.ExpectEnd());
   header_.num_scenes = static_cast<int64_t>(num_scenes);
   return absl::OkStatus();
 }
@@ -176,9 +177,9 @@ absl::StatusOr<std::string> SceneCacheReader::ReadRecord(int64_t i, uint64_t pay
                                                          const std::string& where) const {
   const Entry& entry = entries_[static_cast<size_t>(i)];
   std::string bytes;
-  CACHE_RETURN_IF_ERROR(ReadAt(entry.offset, static_cast<size_t>(kRecordPrefixSize + payload_size),
-                               &bytes, "scene record"));
-  CACHE_ASSIGN_OR_RETURN(const RecordPrefix prefix, ParseRecordPrefix(bytes, where));
+  TRAJBENCH_RETURN_IF_ERROR(ReadAt(
+      entry.offset, static_cast<size_t>(kRecordPrefixSize + payload_size), &bytes, "scene record"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const RecordPrefix prefix, ParseRecordPrefix(bytes, where));
   if (prefix.input_size != entry.input_size || prefix.truth_size != entry.truth_size) {
     return absl::DataLossError(absl::StrCat(where, ": record sizes (", prefix.input_size, ", ",
                                             prefix.truth_size, ") differ from the index (",
@@ -188,17 +189,17 @@ absl::StatusOr<std::string> SceneCacheReader::ReadRecord(int64_t i, uint64_t pay
 }
 
 absl::StatusOr<scene::Scene> SceneCacheReader::Read(int64_t i) const {
-  CACHE_ASSIGN_OR_RETURN(const std::string where, Where(i));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::string where, Where(i));
   const Entry& entry = entries_[static_cast<size_t>(i)];
-  CACHE_ASSIGN_OR_RETURN(const std::string bytes,
-                         ReadRecord(i, uint64_t{entry.input_size} + entry.truth_size, where));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::string bytes,
+                             ReadRecord(i, uint64_t{entry.input_size} + entry.truth_size, where));
   return DecodeScene(bytes, where);
 }
 
 absl::StatusOr<scene::SceneInput> SceneCacheReader::ReadInput(int64_t i) const {
-  CACHE_ASSIGN_OR_RETURN(const std::string where, Where(i));
-  CACHE_ASSIGN_OR_RETURN(const std::string bytes,
-                         ReadRecord(i, entries_[static_cast<size_t>(i)].input_size, where));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::string where, Where(i));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::string bytes,
+                             ReadRecord(i, entries_[static_cast<size_t>(i)].input_size, where));
   return DecodeSceneInputOfRecord(bytes, where);
 }
 

@@ -12,8 +12,8 @@
 #include "datasets/cache/crc32.h"
 #include "datasets/cache/scene_codec.h"
 #include "datasets/cache/scene_record.h"
-#include "datasets/cache/status_macros.h"
 #include "datasets/cache/wire.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::cache {
 namespace {
@@ -58,7 +58,7 @@ absl::StatusOr<std::unique_ptr<SceneCacheWriter>> SceneCacheWriter::Create(const
   out.PutFixed32(static_cast<uint32_t>(header_bytes.size()));
   out.PutBytes(header_bytes);
   out.PutFixed32(Crc32(header_bytes));
-  CACHE_RETURN_IF_ERROR(writer->Write(leading, "header"));
+  TRAJBENCH_RETURN_IF_ERROR(writer->Write(leading, "header"));
   return writer;
 }
 
@@ -82,7 +82,7 @@ absl::Status SceneCacheWriter::Write(const std::string& bytes, const char* what)
 }
 
 absl::Status SceneCacheWriter::Append(const scene::Scene& scene) {
-  CACHE_RETURN_IF_ERROR(CheckOpen());
+  TRAJBENCH_RETURN_IF_ERROR(CheckOpen());
   const int64_t index = header_.num_scenes;
   if (absl::Status status = scene::ValidateScene(scene); !status.ok()) {
     return absl::InvalidArgumentError(
@@ -98,9 +98,9 @@ absl::Status SceneCacheWriter::Append(const scene::Scene& scene) {
                                                    "' is already in the cache"));
   }
   const std::string record = EncodeScene(scene);
-  CACHE_ASSIGN_OR_RETURN(const RecordPrefix prefix, ParseRecordPrefix(record, path_));
+  TRAJBENCH_ASSIGN_OR_RETURN(const RecordPrefix prefix, ParseRecordPrefix(record, path_));
   const uint64_t record_offset = offset_;
-  CACHE_RETURN_IF_ERROR(Write(record, "scene record"));
+  TRAJBENCH_RETURN_IF_ERROR(Write(record, "scene record"));
   WireWriter entry(&index_entries_);
   entry.PutString(scene.input.scene_id);
   entry.PutVarint(record_offset);
@@ -112,7 +112,7 @@ absl::Status SceneCacheWriter::Append(const scene::Scene& scene) {
 }
 
 absl::Status SceneCacheWriter::Finish(const std::map<std::string, int64_t>& dropped) {
-  CACHE_RETURN_IF_ERROR(CheckOpen());
+  TRAJBENCH_RETURN_IF_ERROR(CheckOpen());
   header_.dropped = dropped;
   std::string index;
   WireWriter out(&index);
@@ -129,8 +129,8 @@ absl::Status SceneCacheWriter::Finish(const std::map<std::string, int64_t>& drop
   footer_out.PutFixed64(index.size());
   footer_out.PutFixed32(Crc32(index));
   footer_out.PutBytes(kFooterMagic);
-  CACHE_RETURN_IF_ERROR(Write(index, "index"));
-  CACHE_RETURN_IF_ERROR(Write(footer, "footer"));
+  TRAJBENCH_RETURN_IF_ERROR(Write(index, "index"));
+  TRAJBENCH_RETURN_IF_ERROR(Write(footer, "footer"));
   if (std::fflush(file_) != 0 || ::fsync(::fileno(file_)) != 0) {
     const absl::Status status = IoError(path_, "flushing");
     Abandon();

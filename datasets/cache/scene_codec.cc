@@ -9,8 +9,8 @@
 
 #include "absl/strings/str_cat.h"
 #include "datasets/cache/column_codec.h"
-#include "datasets/cache/status_macros.h"
 #include "datasets/cache/wire.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::cache {
 namespace {
@@ -35,7 +35,7 @@ void PutMask(const StepMask& mask, WireWriter& out) {
 }
 
 absl::StatusOr<StepMask> ReadMask(size_t steps, WireReader& in, const char* field) {
-  CACHE_ASSIGN_OR_RETURN(std::string_view bytes, in.ReadBytes((steps + 7) / 8, field));
+  TRAJBENCH_ASSIGN_OR_RETURN(std::string_view bytes, in.ReadBytes((steps + 7) / 8, field));
   StepMask mask(static_cast<Eigen::Index>(steps));
   for (size_t t = 0; t < steps; ++t) {
     mask[static_cast<Eigen::Index>(t)] = (static_cast<uint8_t>(bytes[t / 8]) >> (t % 8)) & 1;
@@ -66,11 +66,11 @@ struct StepColumns {
   }
 
   absl::Status Decode(size_t count, WireReader& in) {
-    CACHE_ASSIGN_OR_RETURN(x, DecodeColumn(count, in, "position x"));
-    CACHE_ASSIGN_OR_RETURN(y, DecodeColumn(count, in, "position y"));
-    CACHE_ASSIGN_OR_RETURN(vx, DecodeColumn(count, in, "velocity x"));
-    CACHE_ASSIGN_OR_RETURN(vy, DecodeColumn(count, in, "velocity y"));
-    CACHE_ASSIGN_OR_RETURN(heading, DecodeColumn(count, in, "heading"));
+    TRAJBENCH_ASSIGN_OR_RETURN(x, DecodeColumn(count, in, "position x"));
+    TRAJBENCH_ASSIGN_OR_RETURN(y, DecodeColumn(count, in, "position y"));
+    TRAJBENCH_ASSIGN_OR_RETURN(vx, DecodeColumn(count, in, "velocity x"));
+    TRAJBENCH_ASSIGN_OR_RETURN(vy, DecodeColumn(count, in, "velocity y"));
+    TRAJBENCH_ASSIGN_OR_RETURN(heading, DecodeColumn(count, in, "heading"));
     return absl::OkStatus();
   }
 
@@ -115,9 +115,9 @@ struct PieceColumns {
   }
 
   absl::Status Decode(size_t rows, size_t pieces, WireReader& in) {
-    CACHE_ASSIGN_OR_RETURN(x, DecodeColumn(rows, in, "control point x"));
-    CACHE_ASSIGN_OR_RETURN(y, DecodeColumn(rows, in, "control point y"));
-    CACHE_ASSIGN_OR_RETURN(intervals, DecodeColumn(2 * pieces, in, "piece interval"));
+    TRAJBENCH_ASSIGN_OR_RETURN(x, DecodeColumn(rows, in, "control point x"));
+    TRAJBENCH_ASSIGN_OR_RETURN(y, DecodeColumn(rows, in, "control point y"));
+    TRAJBENCH_ASSIGN_OR_RETURN(intervals, DecodeColumn(2 * pieces, in, "piece interval"));
     return absl::OkStatus();
   }
 
@@ -159,7 +159,7 @@ void EncodeElements(const std::vector<MapElement>& elements, WireWriter& out) {
 
 absl::StatusOr<std::vector<MapElement>> DecodeElements(WireReader& in, const char* field) {
   // Every element takes at least 4 bytes (id, type, two counts).
-  CACHE_ASSIGN_OR_RETURN(const size_t count, in.ReadCount(in.remaining() / 4, field));
+  TRAJBENCH_ASSIGN_OR_RETURN(const size_t count, in.ReadCount(in.remaining() / 4, field));
   std::vector<MapElement> elements(count);
   std::vector<size_t> num_points(count);
   std::vector<std::vector<size_t>> piece_rows(count);
@@ -167,18 +167,18 @@ absl::StatusOr<std::vector<MapElement>> DecodeElements(WireReader& in, const cha
   size_t total_rows = 0;
   size_t total_pieces = 0;
   for (size_t e = 0; e < count; ++e) {
-    CACHE_ASSIGN_OR_RETURN(elements[e].id, in.ReadSignedVarint("element id"));
-    CACHE_ASSIGN_OR_RETURN(const uint8_t type, in.ReadU8("element type"));
+    TRAJBENCH_ASSIGN_OR_RETURN(elements[e].id, in.ReadSignedVarint("element id"));
+    TRAJBENCH_ASSIGN_OR_RETURN(const uint8_t type, in.ReadU8("element type"));
     if (type >= scene::kNumMapElementTypes) {
       return in.Error("element type",
                       absl::StrCat("unknown map element type ", static_cast<int>(type)));
     }
     elements[e].type = static_cast<scene::MapElementType>(type);
-    CACHE_ASSIGN_OR_RETURN(num_points[e], in.ReadCount(in.remaining(), "element points"));
-    CACHE_ASSIGN_OR_RETURN(const size_t pieces, in.ReadCount(in.remaining(), "element pieces"));
+    TRAJBENCH_ASSIGN_OR_RETURN(num_points[e], in.ReadCount(in.remaining(), "element points"));
+    TRAJBENCH_ASSIGN_OR_RETURN(const size_t pieces, in.ReadCount(in.remaining(), "element pieces"));
     piece_rows[e].resize(pieces);
     for (size_t p = 0; p < pieces; ++p) {
-      CACHE_ASSIGN_OR_RETURN(piece_rows[e][p], in.ReadCount(kMaxControlPoints, "piece rows"));
+      TRAJBENCH_ASSIGN_OR_RETURN(piece_rows[e][p], in.ReadCount(kMaxControlPoints, "piece rows"));
       total_rows += piece_rows[e][p];
     }
     total_points += num_points[e];
@@ -188,10 +188,12 @@ absl::StatusOr<std::vector<MapElement>> DecodeElements(WireReader& in, const cha
       return in.Error(field, absl::StrCat("element ", e, " needs more values than bytes left"));
     }
   }
-  CACHE_ASSIGN_OR_RETURN(const std::vector<double> x, DecodeColumn(total_points, in, "point x"));
-  CACHE_ASSIGN_OR_RETURN(const std::vector<double> y, DecodeColumn(total_points, in, "point y"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<double> x,
+                             DecodeColumn(total_points, in, "point x"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<double> y,
+                             DecodeColumn(total_points, in, "point y"));
   PieceColumns pieces;
-  CACHE_RETURN_IF_ERROR(pieces.Decode(total_rows, total_pieces, in));
+  TRAJBENCH_RETURN_IF_ERROR(pieces.Decode(total_rows, total_pieces, in));
   size_t next_point = 0;
   size_t next_row = 0;
   size_t next_piece = 0;
@@ -217,11 +219,11 @@ void PutIndices(const std::vector<int>& indices, WireWriter& out) {
 }
 
 absl::StatusOr<std::vector<int>> ReadIndices(size_t num_agents, WireReader& in, const char* field) {
-  CACHE_ASSIGN_OR_RETURN(const size_t count, in.ReadCount(in.remaining(), field));
+  TRAJBENCH_ASSIGN_OR_RETURN(const size_t count, in.ReadCount(in.remaining(), field));
   std::vector<int> indices(count);
   for (int& index : indices) {
-    CACHE_ASSIGN_OR_RETURN(const int64_t value,
-                           in.ReadSignedInRange(0, static_cast<int64_t>(num_agents) - 1, field));
+    TRAJBENCH_ASSIGN_OR_RETURN(
+        const int64_t value, in.ReadSignedInRange(0, static_cast<int64_t>(num_agents) - 1, field));
     index = static_cast<int>(value);
   }
   return indices;
@@ -275,9 +277,9 @@ absl::Status CheckEncodable(const scene::Scene& scene) {
       return Unencodable(input, absl::StrCat("agent ", a, " history curve rows"));
     }
   }
-  CACHE_RETURN_IF_ERROR(CheckPieces(input, "map", input.map));
-  CACHE_RETURN_IF_ERROR(CheckPieces(input, "road edges", scene.truth.map.road_edges));
-  CACHE_RETURN_IF_ERROR(
+  TRAJBENCH_RETURN_IF_ERROR(CheckPieces(input, "map", input.map));
+  TRAJBENCH_RETURN_IF_ERROR(CheckPieces(input, "road edges", scene.truth.map.road_edges));
+  TRAJBENCH_RETURN_IF_ERROR(
       CheckPieces(input, "drivable area boundaries", scene.truth.map.drivable_area_boundaries));
   return CheckPieces(input, "signal lanes", scene.truth.map.signal_lanes);
 }
@@ -313,24 +315,24 @@ absl::StatusOr<scene::SceneInput> DecodeSceneInput(std::string_view bytes,
                                                    const std::string& where) {
   WireReader in(bytes, where);
   scene::SceneInput input;
-  CACHE_ASSIGN_OR_RETURN(input.scene_id, in.ReadString(kMaxIdBytes, "scene id"));
-  CACHE_ASSIGN_OR_RETURN(const uint8_t source, in.ReadU8("source"));
+  TRAJBENCH_ASSIGN_OR_RETURN(input.scene_id, in.ReadString(kMaxIdBytes, "scene id"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const uint8_t source, in.ReadU8("source"));
   if (source > static_cast<uint8_t>(scene::DatasetId::kWaymo)) {
     return in.Error("source", absl::StrCat("unknown dataset ", static_cast<int>(source)));
   }
   input.source = static_cast<scene::DatasetId>(source);
-  CACHE_ASSIGN_OR_RETURN(input.dt, in.ReadDouble("dt"));
-  CACHE_ASSIGN_OR_RETURN(const int64_t current_step,
-                         in.ReadSignedInRange(kIntMin, kIntMax, "current step"));
+  TRAJBENCH_ASSIGN_OR_RETURN(input.dt, in.ReadDouble("dt"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const int64_t current_step,
+                             in.ReadSignedInRange(kIntMin, kIntMax, "current step"));
   input.current_step = static_cast<int>(current_step);
-  CACHE_ASSIGN_OR_RETURN(const int64_t history_steps,
-                         in.ReadSignedInRange(1, kMaxSteps, "history steps"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const int64_t history_steps,
+                             in.ReadSignedInRange(1, kMaxSteps, "history steps"));
   input.num_history_steps = static_cast<int>(history_steps);
   const size_t steps = static_cast<size_t>(history_steps);
   // Every agent takes at least 4 bytes plus its mask.
-  CACHE_ASSIGN_OR_RETURN(const size_t num_agents,
-                         in.ReadCount(in.remaining() / (4 + (steps + 7) / 8), "agent count"));
-  CACHE_RETURN_IF_ERROR(CheckAgentSteps(num_agents, steps, in, "agent count"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const size_t num_agents,
+                             in.ReadCount(in.remaining() / (4 + (steps + 7) / 8), "agent count"));
+  TRAJBENCH_RETURN_IF_ERROR(CheckAgentSteps(num_agents, steps, in, "agent count"));
   input.agents.resize(num_agents);
   std::vector<size_t> curve_rows(num_agents);
   size_t total_valid = 0;
@@ -338,25 +340,26 @@ absl::StatusOr<scene::SceneInput> DecodeSceneInput(std::string_view bytes,
   size_t total_curves = 0;
   for (size_t a = 0; a < num_agents; ++a) {
     scene::AgentHistory& agent = input.agents[a];
-    CACHE_ASSIGN_OR_RETURN(agent.id, in.ReadSignedVarint("agent id"));
-    CACHE_ASSIGN_OR_RETURN(agent.native_id, in.ReadString(kMaxIdBytes, "agent native id"));
-    CACHE_ASSIGN_OR_RETURN(const uint8_t type, in.ReadU8("agent type"));
+    TRAJBENCH_ASSIGN_OR_RETURN(agent.id, in.ReadSignedVarint("agent id"));
+    TRAJBENCH_ASSIGN_OR_RETURN(agent.native_id, in.ReadString(kMaxIdBytes, "agent native id"));
+    TRAJBENCH_ASSIGN_OR_RETURN(const uint8_t type, in.ReadU8("agent type"));
     if (type >= scene::kNumAgentTypes) {
       return in.Error("agent type",
                       absl::StrCat("agent ", a, ": unknown agent type ", static_cast<int>(type)));
     }
     agent.type = static_cast<scene::AgentType>(type);
-    CACHE_ASSIGN_OR_RETURN(agent.valid, ReadMask(steps, in, "history validity"));
-    CACHE_ASSIGN_OR_RETURN(curve_rows[a], in.ReadCount(kMaxControlPoints, "history curve rows"));
+    TRAJBENCH_ASSIGN_OR_RETURN(agent.valid, ReadMask(steps, in, "history validity"));
+    TRAJBENCH_ASSIGN_OR_RETURN(curve_rows[a],
+                               in.ReadCount(kMaxControlPoints, "history curve rows"));
     total_valid += CountValid(agent.valid);
     total_rows += curve_rows[a];
     total_curves += curve_rows[a] > 0 ? 1 : 0;
   }
-  CACHE_ASSIGN_OR_RETURN(input.target_agents, ReadIndices(num_agents, in, "target agents"));
+  TRAJBENCH_ASSIGN_OR_RETURN(input.target_agents, ReadIndices(num_agents, in, "target agents"));
   StepColumns columns;
-  CACHE_RETURN_IF_ERROR(columns.Decode(total_valid, in));
+  TRAJBENCH_RETURN_IF_ERROR(columns.Decode(total_valid, in));
   PieceColumns curves;
-  CACHE_RETURN_IF_ERROR(curves.Decode(total_rows, total_curves, in));
+  TRAJBENCH_RETURN_IF_ERROR(curves.Decode(total_rows, total_curves, in));
   size_t next = 0;
   size_t next_row = 0;
   size_t next_curve = 0;
@@ -367,8 +370,8 @@ absl::StatusOr<scene::SceneInput> DecodeSceneInput(std::string_view bytes,
       curves.Scatter(curve_rows[a], &next_row, &next_curve, agent.history_curve);
     }
   }
-  CACHE_ASSIGN_OR_RETURN(input.map, DecodeElements(in, "map"));
-  CACHE_RETURN_IF_ERROR(in.ExpectEnd());
+  TRAJBENCH_ASSIGN_OR_RETURN(input.map, DecodeElements(in, "map"));
+  TRAJBENCH_RETURN_IF_ERROR(in.ExpectEnd());
   return input;
 }
 
@@ -417,24 +420,27 @@ absl::StatusOr<scene::SceneTruth> DecodeSceneTruth(std::string_view bytes,
                                                    const std::string& where) {
   WireReader in(bytes, where);
   scene::SceneTruth truth;
-  CACHE_ASSIGN_OR_RETURN(const int64_t future_steps,
-                         in.ReadSignedInRange(1, kMaxSteps, "future steps"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const int64_t future_steps,
+                             in.ReadSignedInRange(1, kMaxSteps, "future steps"));
   truth.num_future_steps = static_cast<int>(future_steps);
   const size_t steps = static_cast<size_t>(future_steps);
-  CACHE_ASSIGN_OR_RETURN(const size_t num_agents,
-                         in.ReadCount(in.remaining() / ((steps + 7) / 8), "agent count"));
-  CACHE_RETURN_IF_ERROR(CheckAgentSteps(num_agents, steps, in, "agent count"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const size_t num_agents,
+                             in.ReadCount(in.remaining() / ((steps + 7) / 8), "agent count"));
+  TRAJBENCH_RETURN_IF_ERROR(CheckAgentSteps(num_agents, steps, in, "agent count"));
   truth.agents.resize(num_agents);
   size_t total_valid = 0;
   for (scene::AgentFuture& agent : truth.agents) {
-    CACHE_ASSIGN_OR_RETURN(agent.valid, ReadMask(steps, in, "future validity"));
+    TRAJBENCH_ASSIGN_OR_RETURN(agent.valid, ReadMask(steps, in, "future validity"));
     total_valid += CountValid(agent.valid);
   }
   StepColumns columns;
-  CACHE_RETURN_IF_ERROR(columns.Decode(total_valid, in));
-  CACHE_ASSIGN_OR_RETURN(const std::vector<double> length, DecodeColumn(num_agents, in, "length"));
-  CACHE_ASSIGN_OR_RETURN(const std::vector<double> width, DecodeColumn(num_agents, in, "width"));
-  CACHE_ASSIGN_OR_RETURN(const std::vector<double> height, DecodeColumn(num_agents, in, "height"));
+  TRAJBENCH_RETURN_IF_ERROR(columns.Decode(total_valid, in));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<double> length,
+                             DecodeColumn(num_agents, in, "length"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<double> width,
+                             DecodeColumn(num_agents, in, "width"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<double> height,
+                             DecodeColumn(num_agents, in, "height"));
   size_t next = 0;
   for (size_t a = 0; a < num_agents; ++a) {
     scene::AgentFuture& agent = truth.agents[a];
@@ -443,40 +449,42 @@ absl::StatusOr<scene::SceneTruth> DecodeSceneTruth(std::string_view bytes,
     agent.width = width[a];
     agent.height = height[a];
   }
-  CACHE_ASSIGN_OR_RETURN(truth.evaluated_agents, ReadIndices(num_agents, in, "evaluated agents"));
-  CACHE_ASSIGN_OR_RETURN(truth.map.road_edges, DecodeElements(in, "road edges"));
-  CACHE_ASSIGN_OR_RETURN(truth.map.drivable_area_boundaries,
-                         DecodeElements(in, "drivable area boundaries"));
-  CACHE_ASSIGN_OR_RETURN(truth.map.signal_lanes, DecodeElements(in, "signal lanes"));
-  CACHE_ASSIGN_OR_RETURN(const size_t light_steps,
-                         in.ReadCount(std::min(2 * kMaxSteps, in.remaining()), "light steps"));
+  TRAJBENCH_ASSIGN_OR_RETURN(truth.evaluated_agents,
+                             ReadIndices(num_agents, in, "evaluated agents"));
+  TRAJBENCH_ASSIGN_OR_RETURN(truth.map.road_edges, DecodeElements(in, "road edges"));
+  TRAJBENCH_ASSIGN_OR_RETURN(truth.map.drivable_area_boundaries,
+                             DecodeElements(in, "drivable area boundaries"));
+  TRAJBENCH_ASSIGN_OR_RETURN(truth.map.signal_lanes, DecodeElements(in, "signal lanes"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const size_t light_steps,
+                             in.ReadCount(std::min(2 * kMaxSteps, in.remaining()), "light steps"));
   truth.map.traffic_lights.resize(light_steps);
   std::vector<scene::TrafficLightState*> with_stop;
   for (std::vector<scene::TrafficLightState>& step : truth.map.traffic_lights) {
     // Every light takes at least 3 bytes.
-    CACHE_ASSIGN_OR_RETURN(const size_t lights, in.ReadCount(in.remaining() / 3, "light count"));
+    TRAJBENCH_ASSIGN_OR_RETURN(const size_t lights,
+                               in.ReadCount(in.remaining() / 3, "light count"));
     step.resize(lights);
     for (scene::TrafficLightState& light : step) {
-      CACHE_ASSIGN_OR_RETURN(light.lane_id, in.ReadSignedVarint("lane id"));
-      CACHE_ASSIGN_OR_RETURN(
+      TRAJBENCH_ASSIGN_OR_RETURN(light.lane_id, in.ReadSignedVarint("lane id"));
+      TRAJBENCH_ASSIGN_OR_RETURN(
           const int64_t state,
           in.ReadSignedInRange(std::numeric_limits<int32_t>::min(),
                                std::numeric_limits<int32_t>::max(), "signal state"));
       light.state = static_cast<scene::TrafficSignalState>(state);
-      CACHE_ASSIGN_OR_RETURN(const uint8_t has_stop, in.ReadU8("stop point flag"));
+      TRAJBENCH_ASSIGN_OR_RETURN(const uint8_t has_stop, in.ReadU8("stop point flag"));
       if (has_stop > 1)
         return in.Error("stop point flag", absl::StrCat("value ", static_cast<int>(has_stop)));
       if (has_stop == 1) with_stop.push_back(&light);
     }
   }
-  CACHE_ASSIGN_OR_RETURN(const std::vector<double> stop_x,
-                         DecodeColumn(with_stop.size(), in, "stop point x"));
-  CACHE_ASSIGN_OR_RETURN(const std::vector<double> stop_y,
-                         DecodeColumn(with_stop.size(), in, "stop point y"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<double> stop_x,
+                             DecodeColumn(with_stop.size(), in, "stop point x"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<double> stop_y,
+                             DecodeColumn(with_stop.size(), in, "stop point y"));
   for (size_t i = 0; i < with_stop.size(); ++i) {
     with_stop[i]->stop_point = Eigen::Vector2d(stop_x[i], stop_y[i]);
   }
-  CACHE_RETURN_IF_ERROR(in.ExpectEnd());
+  TRAJBENCH_RETURN_IF_ERROR(in.ExpectEnd());
   return truth;
 }
 

@@ -7,8 +7,8 @@
 #include "absl/strings/str_cat.h"
 #include "datasets/cache/crc32.h"
 #include "datasets/cache/scene_codec.h"
-#include "datasets/cache/status_macros.h"
 #include "datasets/cache/wire.h"
+#include "datasets/scene/status_macros.h"
 
 namespace trajbench::cache {
 namespace {
@@ -80,26 +80,26 @@ std::string EncodeScene(const scene::Scene& scene) {
 absl::StatusOr<RecordPrefix> ParseRecordPrefix(std::string_view bytes, const std::string& where) {
   WireReader in(bytes, absl::StrCat(where, " record prefix"));
   RecordPrefix prefix;
-  CACHE_ASSIGN_OR_RETURN(prefix.input_size, in.ReadFixed32("input size"));
-  CACHE_ASSIGN_OR_RETURN(prefix.truth_size, in.ReadFixed32("truth size"));
-  CACHE_ASSIGN_OR_RETURN(prefix.input_crc, in.ReadFixed32("input crc"));
-  CACHE_ASSIGN_OR_RETURN(prefix.truth_crc, in.ReadFixed32("truth crc"));
+  TRAJBENCH_ASSIGN_OR_RETURN(prefix.input_size, in.ReadFixed32("input size"));
+  TRAJBENCH_ASSIGN_OR_RETURN(prefix.truth_size, in.ReadFixed32("truth size"));
+  TRAJBENCH_ASSIGN_OR_RETURN(prefix.input_crc, in.ReadFixed32("input crc"));
+  TRAJBENCH_ASSIGN_OR_RETURN(prefix.truth_crc, in.ReadFixed32("truth crc"));
   return prefix;
 }
 
 absl::StatusOr<scene::SceneInput> DecodeSceneInputOfRecord(std::string_view bytes,
                                                            const std::string& where) {
-  CACHE_ASSIGN_OR_RETURN(const RecordPrefix prefix, ParseRecordPrefix(bytes, where));
+  TRAJBENCH_ASSIGN_OR_RETURN(const RecordPrefix prefix, ParseRecordPrefix(bytes, where));
   if (bytes.size() - kRecordPrefixSize < prefix.input_size) {
     return absl::DataLossError(absl::StrCat(where, ": input part of ", prefix.input_size,
                                             " bytes, only ", bytes.size() - kRecordPrefixSize,
                                             " bytes follow the prefix"));
   }
   const std::string part_where = absl::StrCat(where, " input");
-  CACHE_ASSIGN_OR_RETURN(
+  TRAJBENCH_ASSIGN_OR_RETURN(
       const std::string raw,
       OpenPart(bytes.substr(kRecordPrefixSize, prefix.input_size), prefix.input_crc, part_where));
-  CACHE_ASSIGN_OR_RETURN(scene::SceneInput input, DecodeSceneInput(raw, part_where));
+  TRAJBENCH_ASSIGN_OR_RETURN(scene::SceneInput input, DecodeSceneInput(raw, part_where));
   if (absl::Status status = scene::ValidateSceneInput(input); !status.ok()) {
     return NotValid(status, where);
   }
@@ -107,19 +107,19 @@ absl::StatusOr<scene::SceneInput> DecodeSceneInputOfRecord(std::string_view byte
 }
 
 absl::StatusOr<scene::Scene> DecodeScene(std::string_view bytes, const std::string& where) {
-  CACHE_ASSIGN_OR_RETURN(const RecordPrefix prefix, ParseRecordPrefix(bytes, where));
+  TRAJBENCH_ASSIGN_OR_RETURN(const RecordPrefix prefix, ParseRecordPrefix(bytes, where));
   const uint64_t expected = uint64_t{kRecordPrefixSize} + prefix.input_size + prefix.truth_size;
   if (bytes.size() != expected) {
     return absl::DataLossError(absl::StrCat(where, ": record of ", bytes.size(),
                                             " bytes, its prefix announces ", expected));
   }
   scene::Scene scene;
-  CACHE_ASSIGN_OR_RETURN(scene.input, DecodeSceneInputOfRecord(bytes, where));
+  TRAJBENCH_ASSIGN_OR_RETURN(scene.input, DecodeSceneInputOfRecord(bytes, where));
   const std::string part_where = absl::StrCat(where, " truth");
-  CACHE_ASSIGN_OR_RETURN(
+  TRAJBENCH_ASSIGN_OR_RETURN(
       const std::string raw,
       OpenPart(bytes.substr(kRecordPrefixSize + prefix.input_size), prefix.truth_crc, part_where));
-  CACHE_ASSIGN_OR_RETURN(scene.truth, DecodeSceneTruth(raw, part_where));
+  TRAJBENCH_ASSIGN_OR_RETURN(scene.truth, DecodeSceneTruth(raw, part_where));
   if (absl::Status status = scene::ValidateScene(scene); !status.ok()) {
     return NotValid(status, where);
   }

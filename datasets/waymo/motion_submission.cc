@@ -5,8 +5,8 @@
 #include <set>
 
 #include "absl/strings/str_cat.h"
+#include "datasets/scene/status_macros.h"
 #include "datasets/waymo/bounded_file.h"
-#include "datasets/waymo/status_macros.h"
 #include "datasets/waymo/wire_enum.h"
 #include "waymo/motion_submission.pb.h"
 
@@ -96,8 +96,8 @@ absl::StatusOr<MotionSubmission> ParseMotionSubmission(std::string_view bytes,
 }
 
 absl::StatusOr<MotionSubmission> ReadMotionSubmission(const std::string& path, uint64_t max_bytes) {
-  WAYMO_ASSIGN_OR_RETURN(const std::string bytes,
-                         ReadBoundedFile(path, std::min(max_bytes, kMaxSubmissionFileBytes)));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::string bytes,
+                             ReadBoundedFile(path, std::min(max_bytes, kMaxSubmissionFileBytes)));
   return ParseMotionSubmission(bytes, path);
 }
 
@@ -156,7 +156,7 @@ absl::Status ValidateMotionSubmission(const MotionSubmission& submission) {
         return absl::InvalidArgumentError(
             absl::StrCat(ObjectName(scenario, object.object_id), ": predicted more than once"));
       }
-      WAYMO_RETURN_IF_ERROR(ValidateObject(scenario, object));
+      TRAJBENCH_RETURN_IF_ERROR(ValidateObject(scenario, object));
     }
   }
   return absl::OkStatus();

@@ -8,7 +8,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
-#include "datasets/waymo/status_macros.h"
+#include "datasets/scene/status_macros.h"
 #include "datasets/waymo/wire_enum.h"
 
 namespace trajbench::waymo {
@@ -388,16 +388,18 @@ absl::StatusOr<scene::RawScene> RawSceneFromScenario(const Scenario& scenario) {
 
   raw.tracks.reserve(scenario.tracks_size());
   for (int i = 0; i < scenario.tracks_size(); ++i) {
-    WAYMO_ASSIGN_OR_RETURN(scene::RawTrack track, TrackFromProto(scenario, i, scenario.tracks(i)));
+    TRAJBENCH_ASSIGN_OR_RETURN(scene::RawTrack track,
+                               TrackFromProto(scenario, i, scenario.tracks(i)));
     raw.tracks.push_back(std::move(track));
   }
   if (scenario.has_sdc_track_index()) {
-    WAYMO_RETURN_IF_ERROR(CheckTrackIndex(scenario, "sdc_track_index", scenario.sdc_track_index()));
+    TRAJBENCH_RETURN_IF_ERROR(
+        CheckTrackIndex(scenario, "sdc_track_index", scenario.sdc_track_index()));
     raw.ego_track_index = scenario.sdc_track_index();
   }
   for (int i = 0; i < scenario.tracks_to_predict_size(); ++i) {
     const RequiredPrediction& required = scenario.tracks_to_predict(i);
-    WAYMO_RETURN_IF_ERROR(CheckTrackIndex(
+    TRAJBENCH_RETURN_IF_ERROR(CheckTrackIndex(
         scenario, absl::StrCat("tracks_to_predict[", i, "].track_index"), required.track_index()));
     raw.tracks_to_predict.push_back(
         {required.track_index(), static_cast<scene::WoDifficulty>(WireEnumValue(
@@ -408,13 +410,13 @@ absl::StatusOr<scene::RawScene> RawSceneFromScenario(const Scenario& scenario) {
                                  scenario.objects_of_interest().end());
 
   for (int i = 0; i < scenario.map_features_size(); ++i) {
-    WAYMO_RETURN_IF_ERROR(AddMapFeature(scenario, i, scenario.map_features(i), &raw.map));
+    TRAJBENCH_RETURN_IF_ERROR(AddMapFeature(scenario, i, scenario.map_features(i), &raw.map));
   }
   raw.dynamic_map_states.reserve(scenario.dynamic_map_states_size());
   for (const DynamicMapState& state : scenario.dynamic_map_states()) {
     raw.dynamic_map_states.push_back(DynamicStateFromProto(state));
   }
-  WAYMO_RETURN_IF_ERROR(scene::ValidateRawScene(raw));
+  TRAJBENCH_RETURN_IF_ERROR(scene::ValidateRawScene(raw));
   return raw;
 }
 

@@ -1,15 +1,15 @@
 #include "datasets/waymo/scenario_file.h"
 
 #include "absl/strings/str_cat.h"
+#include "datasets/scene/status_macros.h"
 #include "datasets/waymo/scenario_conversion.h"
-#include "datasets/waymo/status_macros.h"
 #include "datasets/waymo/tfrecord_writer.h"
 #include "waymo/scenario.pb.h"
 
 namespace trajbench::waymo {
 
 absl::StatusOr<WoScenarioFileReader> WoScenarioFileReader::Open(std::string path) {
-  WAYMO_ASSIGN_OR_RETURN(TfRecordReader records, TfRecordReader::Open(std::move(path)));
+  TRAJBENCH_ASSIGN_OR_RETURN(TfRecordReader records, TfRecordReader::Open(std::move(path)));
   return WoScenarioFileReader(std::move(records));
 }
 
@@ -40,11 +40,11 @@ absl::StatusOr<bool> WoScenarioFileReader::Next(scene::RawScene* scene) {
 }
 
 absl::StatusOr<std::vector<scene::RawScene>> ReadWoScenarioFile(const std::string& path) {
-  WAYMO_ASSIGN_OR_RETURN(WoScenarioFileReader reader, WoScenarioFileReader::Open(path));
+  TRAJBENCH_ASSIGN_OR_RETURN(WoScenarioFileReader reader, WoScenarioFileReader::Open(path));
   std::vector<scene::RawScene> scenes;
   while (true) {
     scene::RawScene scene;
-    WAYMO_ASSIGN_OR_RETURN(const bool more, reader.Next(&scene));
+    TRAJBENCH_ASSIGN_OR_RETURN(const bool more, reader.Next(&scene));
     if (!more) break;
     scenes.push_back(std::move(scene));
   }
@@ -53,14 +53,14 @@ absl::StatusOr<std::vector<scene::RawScene>> ReadWoScenarioFile(const std::strin
 
 absl::Status WriteWoScenarioFile(const std::vector<scene::RawScene>& scenes,
                                  const std::string& path) {
-  WAYMO_ASSIGN_OR_RETURN(TfRecordWriter writer, TfRecordWriter::Create(path));
+  TRAJBENCH_ASSIGN_OR_RETURN(TfRecordWriter writer, TfRecordWriter::Create(path));
   std::string bytes;
   for (const scene::RawScene& scene : scenes) {
     if (!ScenarioFromRawScene(scene).SerializeToString(&bytes)) {
       return absl::InternalError(absl::StrCat(path, ": scene '", scene.scenario_id,
                                               "' does not serialize as a WO Scenario"));
     }
-    WAYMO_RETURN_IF_ERROR(writer.Write(bytes));
+    TRAJBENCH_RETURN_IF_ERROR(writer.Write(bytes));
   }
   return writer.Close();
 }

@@ -6,8 +6,8 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "datasets/scene/status_macros.h"
 #include "datasets/waymo/bounded_file.h"
-#include "datasets/waymo/status_macros.h"
 #include "datasets/waymo/wire_enum.h"
 #include "waymo/sim_agents_submission.pb.h"
 
@@ -76,9 +76,9 @@ absl::Status ValidateScenario(const SimAgentsScenarioRollouts& rollouts, size_t 
   std::set<int32_t> first_ids;
   for (size_t j = 0; j < rollouts.joint_scenes.size(); ++j) {
     for (const SimAgentsTrajectory& trajectory : rollouts.joint_scenes[j].trajectories) {
-      WAYMO_RETURN_IF_ERROR(CheckSteps(rollouts, j, trajectory));
+      TRAJBENCH_RETURN_IF_ERROR(CheckSteps(rollouts, j, trajectory));
     }
-    WAYMO_ASSIGN_OR_RETURN(std::set<int32_t> ids, UniqueObjectIds(rollouts, j));
+    TRAJBENCH_ASSIGN_OR_RETURN(std::set<int32_t> ids, UniqueObjectIds(rollouts, j));
     if (j == 0) {
       first_ids = std::move(ids);
       continue;
@@ -144,8 +144,8 @@ absl::StatusOr<SimAgentsSubmission> ParseSimAgentsSubmission(std::string_view by
 
 absl::StatusOr<SimAgentsSubmission> ReadSimAgentsSubmission(const std::string& path,
                                                             uint64_t max_bytes) {
-  WAYMO_ASSIGN_OR_RETURN(const std::string bytes,
-                         ReadBoundedFile(path, std::min(max_bytes, kMaxSubmissionFileBytes)));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::string bytes,
+                             ReadBoundedFile(path, std::min(max_bytes, kMaxSubmissionFileBytes)));
   return ParseSimAgentsSubmission(bytes, path);
 }
 
@@ -189,7 +189,7 @@ std::string EncodeSimAgentsSubmission(const SimAgentsSubmission& submission) {
 
 absl::Status ValidateSimAgentsSubmission(const SimAgentsSubmission& submission) {
   for (size_t i = 0; i < submission.scenario_rollouts.size(); ++i) {
-    WAYMO_RETURN_IF_ERROR(ValidateScenario(submission.scenario_rollouts[i], i));
+    TRAJBENCH_RETURN_IF_ERROR(ValidateScenario(submission.scenario_rollouts[i], i));
   }
   return absl::OkStatus();
 }
@@ -209,7 +209,7 @@ absl::Status ValidateSimAgentsRollouts(const SimAgentsScenarioRollouts& rollouts
     }
   }
   for (size_t j = 0; j < rollouts.joint_scenes.size(); ++j) {
-    WAYMO_ASSIGN_OR_RETURN(const std::set<int32_t> ids, UniqueObjectIds(rollouts, j));
+    TRAJBENCH_ASSIGN_OR_RETURN(const std::set<int32_t> ids, UniqueObjectIds(rollouts, j));
     if (const std::optional<int32_t> extra = FirstMissing(ids, expected)) {
       return absl::InvalidArgumentError(
           absl::StrCat(JointSceneName(rollouts, j), " object ", *extra,
