@@ -7,15 +7,12 @@
 #include "absl/strings/str_cat.h"
 #include "datasets/scene/status_macros.h"
 #include "datasets/waymo/bounded_file.h"
+#include "datasets/waymo/submission_metadata.h"
 #include "datasets/waymo/wire_enum.h"
 #include "waymo/motion_submission.pb.h"
 
 namespace trajbench::waymo {
 namespace {
-
-std::vector<std::string> Strings(const google::protobuf::RepeatedPtrField<std::string>& values) {
-  return std::vector<std::string>(values.begin(), values.end());
-}
 
 std::string ObjectName(const MotionScenarioPredictions& scenario, int32_t object_id) {
   return absl::StrCat("motion scenario '", scenario.scenario_id, "' object ", object_id);
@@ -81,17 +78,7 @@ absl::StatusOr<MotionSubmission> ParseMotionSubmission(std::string_view bytes,
   }
   out.submission_type = WireEnumValue(proto, MotionChallengeSubmission::kSubmissionTypeFieldNumber,
                                       proto.has_submission_type(), proto.submission_type());
-  out.account_name = proto.account_name();
-  out.unique_method_name = proto.unique_method_name();
-  out.authors = Strings(proto.authors());
-  out.affiliation = proto.affiliation();
-  out.description = proto.description();
-  out.method_link = proto.method_link();
-  out.uses_lidar_data = proto.uses_lidar_data();
-  out.uses_camera_data = proto.uses_camera_data();
-  out.uses_public_model_pretraining = proto.uses_public_model_pretraining();
-  out.num_model_parameters = proto.num_model_parameters();
-  out.public_model_names = Strings(proto.public_model_names());
+  out.metadata = SubmissionMetadataFromProto(proto);
   return out;
 }
 
@@ -124,17 +111,7 @@ std::string EncodeMotionSubmission(const MotionSubmission& submission) {
       MotionChallengeSubmission::SubmissionType_IsValid, [&proto](int32_t v) {
         proto.set_submission_type(static_cast<MotionChallengeSubmission::SubmissionType>(v));
       });
-  proto.set_account_name(submission.account_name);
-  proto.set_unique_method_name(submission.unique_method_name);
-  for (const std::string& author : submission.authors) proto.add_authors(author);
-  proto.set_affiliation(submission.affiliation);
-  proto.set_description(submission.description);
-  proto.set_method_link(submission.method_link);
-  proto.set_uses_lidar_data(submission.uses_lidar_data);
-  proto.set_uses_camera_data(submission.uses_camera_data);
-  proto.set_uses_public_model_pretraining(submission.uses_public_model_pretraining);
-  proto.set_num_model_parameters(submission.num_model_parameters);
-  for (const std::string& name : submission.public_model_names) proto.add_public_model_names(name);
+  SetSubmissionMetadata(submission.metadata, proto);
   return proto.SerializeAsString();
 }
 

@@ -24,6 +24,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "datasets/waymo/sim_agents_submission.h"
+#include "datasets/waymo/submission_metadata.h"
 
 namespace trajbench::waymo {
 
@@ -51,17 +52,7 @@ struct MotionSubmission {
   std::vector<MotionScenarioPredictions> scenarios;
   // Wire value: 0 UNKNOWN, 1 MOTION_PREDICTION, 2 INTERACTION_PREDICTION.
   int32_t submission_type = 0;
-  std::string account_name;
-  std::string unique_method_name;
-  std::vector<std::string> authors;
-  std::string affiliation;
-  std::string description;
-  std::string method_link;
-  bool uses_lidar_data = false;
-  bool uses_camera_data = false;
-  bool uses_public_model_pretraining = false;
-  std::string num_model_parameters;
-  std::vector<std::string> public_model_names;
+  SubmissionMetadata metadata;
 };
 
 absl::StatusOr<MotionSubmission> ParseMotionSubmission(std::string_view bytes,

@@ -8,6 +8,7 @@
 #include "absl/strings/str_cat.h"
 #include "datasets/scene/status_macros.h"
 #include "datasets/waymo/bounded_file.h"
+#include "datasets/waymo/submission_metadata.h"
 #include "datasets/waymo/wire_enum.h"
 #include "waymo/sim_agents_submission.pb.h"
 
@@ -16,10 +17,6 @@ namespace {
 
 std::vector<float> Floats(const google::protobuf::RepeatedField<float>& values) {
   return std::vector<float>(values.begin(), values.end());
-}
-
-std::vector<std::string> Strings(const google::protobuf::RepeatedPtrField<std::string>& values) {
-  return std::vector<std::string>(values.begin(), values.end());
 }
 
 std::string JointSceneName(const SimAgentsScenarioRollouts& rollouts, size_t joint_scene) {
@@ -126,17 +123,7 @@ absl::StatusOr<SimAgentsSubmission> ParseSimAgentsSubmission(std::string_view by
   out.submission_type =
       WireEnumValue(proto, SimAgentsChallengeSubmission::kSubmissionTypeFieldNumber,
                     proto.has_submission_type(), proto.submission_type());
-  out.account_name = proto.account_name();
-  out.unique_method_name = proto.unique_method_name();
-  out.authors = Strings(proto.authors());
-  out.affiliation = proto.affiliation();
-  out.description = proto.description();
-  out.method_link = proto.method_link();
-  out.uses_lidar_data = proto.uses_lidar_data();
-  out.uses_camera_data = proto.uses_camera_data();
-  out.uses_public_model_pretraining = proto.uses_public_model_pretraining();
-  out.num_model_parameters = proto.num_model_parameters();
-  out.public_model_names = Strings(proto.public_model_names());
+  out.metadata = SubmissionMetadataFromProto(proto);
   out.acknowledge_complies_with_closed_loop_requirement =
       proto.acknowledge_complies_with_closed_loop_requirement();
   return out;
@@ -171,17 +158,7 @@ std::string EncodeSimAgentsSubmission(const SimAgentsSubmission& submission) {
       SimAgentsChallengeSubmission::SubmissionType_IsValid, [&proto](int32_t v) {
         proto.set_submission_type(static_cast<SimAgentsChallengeSubmission::SubmissionType>(v));
       });
-  proto.set_account_name(submission.account_name);
-  proto.set_unique_method_name(submission.unique_method_name);
-  for (const std::string& author : submission.authors) proto.add_authors(author);
-  proto.set_affiliation(submission.affiliation);
-  proto.set_description(submission.description);
-  proto.set_method_link(submission.method_link);
-  proto.set_uses_lidar_data(submission.uses_lidar_data);
-  proto.set_uses_camera_data(submission.uses_camera_data);
-  proto.set_uses_public_model_pretraining(submission.uses_public_model_pretraining);
-  proto.set_num_model_parameters(submission.num_model_parameters);
-  for (const std::string& name : submission.public_model_names) proto.add_public_model_names(name);
+  SetSubmissionMetadata(submission.metadata, proto);
   proto.set_acknowledge_complies_with_closed_loop_requirement(
       submission.acknowledge_complies_with_closed_loop_requirement);
   return proto.SerializeAsString();

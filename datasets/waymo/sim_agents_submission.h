@@ -26,6 +26,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "datasets/scene/raw_scene.h"
+#include "datasets/waymo/submission_metadata.h"
 
 namespace trajbench::waymo {
 
@@ -55,17 +56,7 @@ struct SimAgentsScenarioRollouts {
 struct SimAgentsSubmission {
   std::vector<SimAgentsScenarioRollouts> scenario_rollouts;
   int32_t submission_type = 0;  // wire value: 0 UNKNOWN, 1 SIM_AGENTS_SUBMISSION
-  std::string account_name;
-  std::string unique_method_name;
-  std::vector<std::string> authors;
-  std::string affiliation;
-  std::string description;
-  std::string method_link;
-  bool uses_lidar_data = false;
-  bool uses_camera_data = false;
-  bool uses_public_model_pretraining = false;
-  std::string num_model_parameters;  // e.g. "200K"
-  std::vector<std::string> public_model_names;
+  SubmissionMetadata metadata;
   bool acknowledge_complies_with_closed_loop_requirement = false;
 };
 

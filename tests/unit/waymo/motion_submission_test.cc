@@ -37,11 +37,11 @@ MotionSubmission ValidSubmission() {
   for (int k = 0; k < 6; ++k) three.trajectories.push_back(Scored(0.1f * (k + 1), 16));
   scenario.objects.push_back({4, {Scored(1.0f, 16)}});
   submission.submission_type = 1;
-  submission.account_name = "someone@example.com";
-  submission.unique_method_name = "cv";
-  submission.authors = {"C"};
-  submission.num_model_parameters = "0";
-  submission.uses_camera_data = true;
+  submission.metadata.account_name = "someone@example.com";
+  submission.metadata.unique_method_name = "cv";
+  submission.metadata.authors = {"C"};
+  submission.metadata.num_model_parameters = "0";
+  submission.metadata.uses_camera_data = true;
   return submission;
 }
 
@@ -60,12 +60,12 @@ TEST(MotionSubmissionTest, EncodesAndParsesEveryKeptField) {
   EXPECT_EQ(scenario.objects[0].trajectories[5].y[2], -1.0f);
   EXPECT_EQ(scenario.objects[1].object_id, 4);
   EXPECT_EQ(parsed->submission_type, 1);
-  EXPECT_EQ(parsed->account_name, "someone@example.com");
-  EXPECT_EQ(parsed->unique_method_name, "cv");
-  EXPECT_THAT(parsed->authors, ElementsAre("C"));
-  EXPECT_EQ(parsed->num_model_parameters, "0");
-  EXPECT_TRUE(parsed->uses_camera_data);
-  EXPECT_FALSE(parsed->uses_lidar_data);
+  EXPECT_EQ(parsed->metadata.account_name, "someone@example.com");
+  EXPECT_EQ(parsed->metadata.unique_method_name, "cv");
+  EXPECT_THAT(parsed->metadata.authors, ElementsAre("C"));
+  EXPECT_EQ(parsed->metadata.num_model_parameters, "0");
+  EXPECT_TRUE(parsed->metadata.uses_camera_data);
+  EXPECT_FALSE(parsed->metadata.uses_lidar_data);
   EXPECT_TRUE(ValidateMotionSubmission(*parsed).ok());
 }
 

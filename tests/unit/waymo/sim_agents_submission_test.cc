@@ -49,17 +49,17 @@ SimAgentsSubmission ValidSubmission() {
     rollouts.joint_scenes.push_back({{Trajectory(7, 80), Trajectory(9, 80)}});
   }
   submission.submission_type = 1;
-  submission.account_name = "someone@example.com";
-  submission.unique_method_name = "constant velocity";
-  submission.authors = {"A", "B"};
-  submission.affiliation = "nowhere";
-  submission.description = "test";
-  submission.method_link = "https://example.com";
-  submission.uses_lidar_data = true;
-  submission.uses_camera_data = false;
-  submission.uses_public_model_pretraining = true;
-  submission.num_model_parameters = "200K";
-  submission.public_model_names = {"none"};
+  submission.metadata.account_name = "someone@example.com";
+  submission.metadata.unique_method_name = "constant velocity";
+  submission.metadata.authors = {"A", "B"};
+  submission.metadata.affiliation = "nowhere";
+  submission.metadata.description = "test";
+  submission.metadata.method_link = "https://example.com";
+  submission.metadata.uses_lidar_data = true;
+  submission.metadata.uses_camera_data = false;
+  submission.metadata.uses_public_model_pretraining = true;
+  submission.metadata.num_model_parameters = "200K";
+  submission.metadata.public_model_names = {"none"};
   submission.acknowledge_complies_with_closed_loop_requirement = true;
   return submission;
 }
@@ -128,17 +128,17 @@ TEST(SimAgentsSubmissionTest, EncodesAndParsesEveryKeptField) {
   EXPECT_EQ(nine.z[0], -1.0f);
   EXPECT_EQ(nine.heading[40], 0.25f);
   EXPECT_EQ(parsed->submission_type, 1);
-  EXPECT_EQ(parsed->account_name, "someone@example.com");
-  EXPECT_EQ(parsed->unique_method_name, "constant velocity");
-  EXPECT_THAT(parsed->authors, ElementsAre("A", "B"));
-  EXPECT_EQ(parsed->affiliation, "nowhere");
-  EXPECT_EQ(parsed->description, "test");
-  EXPECT_EQ(parsed->method_link, "https://example.com");
-  EXPECT_TRUE(parsed->uses_lidar_data);
-  EXPECT_FALSE(parsed->uses_camera_data);
-  EXPECT_TRUE(parsed->uses_public_model_pretraining);
-  EXPECT_EQ(parsed->num_model_parameters, "200K");
-  EXPECT_THAT(parsed->public_model_names, ElementsAre("none"));
+  EXPECT_EQ(parsed->metadata.account_name, "someone@example.com");
+  EXPECT_EQ(parsed->metadata.unique_method_name, "constant velocity");
+  EXPECT_THAT(parsed->metadata.authors, ElementsAre("A", "B"));
+  EXPECT_EQ(parsed->metadata.affiliation, "nowhere");
+  EXPECT_EQ(parsed->metadata.description, "test");
+  EXPECT_EQ(parsed->metadata.method_link, "https://example.com");
+  EXPECT_TRUE(parsed->metadata.uses_lidar_data);
+  EXPECT_FALSE(parsed->metadata.uses_camera_data);
+  EXPECT_TRUE(parsed->metadata.uses_public_model_pretraining);
+  EXPECT_EQ(parsed->metadata.num_model_parameters, "200K");
+  EXPECT_THAT(parsed->metadata.public_model_names, ElementsAre("none"));
   EXPECT_TRUE(parsed->acknowledge_complies_with_closed_loop_requirement);
   EXPECT_TRUE(ValidateSimAgentsSubmission(*parsed).ok());
 }
