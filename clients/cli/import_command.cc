@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/strings/str_cat.h"
 #include "clients/cli/progress_bar.h"
 #include "datasets/homogenize/task.h"
 
@@ -46,8 +47,8 @@ int RunImportCommand(const ImportRequest& request) {
         bar.SetTotal(total);
         bar.Update(done);
       },
-      [](const absl::Status& status) {
-        std::cerr << "trajbench import: skipped: " << status.message() << "\n";
+      [&bar](const absl::Status& status) {
+        bar.Print(absl::StrCat("trajbench import: skipped: ", std::string(status.message())));
       });
   bar.Finish();
   if (!summary.ok()) {

@@ -12,6 +12,7 @@
 #include "clients/cli/raw_sources.h"
 #include "datasets/argoverse2/a2_scenario_reader.h"
 #include "datasets/cache/scene_cache_writer.h"
+#include "datasets/homogenize/step_window.h"
 #include "datasets/homogenize/task.h"
 #include "datasets/waymo/scenario_conversion.h"
 #include "datasets/waymo/tfrecord_reader.h"
@@ -22,9 +23,6 @@ namespace {
 
 constexpr int64_t kBatchSize = 64;
 constexpr char kProtocol[] = "trajbench-homogenize-1";
-// The protocol's future lengths when --horizon is not given (thesis 4.3).
-constexpr int kA2FutureSteps = 60;
-constexpr int kWoFutureSteps = 41;
 
 // One unit of work: where the raw scene comes from and, for WO, the record bytes.
 struct WorkItem {
@@ -46,10 +44,16 @@ absl::StatusOr<scene::RawScene> ReadRawScene(scene::DatasetId dataset, const Wor
   return raw;
 }
 
-// Reads the next WO records across the shards, at most `limit` of them.
+// Reads the next WO records across the shards, at most `limit` of them. A shard whose framing is
+// broken (bad CRC, truncation) ends the stream with that error, or, when `skip_broken_shards` is
+// set, is reported to `on_broken` and left for the next shard (its remaining records are lost).
 class WoRecordStream {
  public:
-  explicit WoRecordStream(std::vector<std::string> shards) : shards_(std::move(shards)) {}
+  WoRecordStream(std::vector<std::string> shards, bool skip_broken_shards,
+                 std::function<void(const absl::Status&)> on_broken)
+      : shards_(std::move(shards)),
+        skip_broken_shards_(skip_broken_shards),
+        on_broken_(std::move(on_broken)) {}
 
   absl::Status NextBatch(int64_t limit, std::vector<WorkItem>& batch) {
     while (static_cast<int64_t>(batch.size()) < limit) {
@@ -57,12 +61,21 @@ class WoRecordStream {
         if (next_shard_ == shards_.size()) return absl::OkStatus();
         absl::StatusOr<waymo::TfRecordReader> reader =
             waymo::TfRecordReader::Open(shards_[next_shard_++]);
-        if (!reader.ok()) return reader.status();
+        if (!reader.ok()) {
+          if (!skip_broken_shards_) return reader.status();
+          on_broken_(reader.status());
+          continue;
+        }
         reader_.emplace(std::move(*reader));
       }
       WorkItem item;
       absl::StatusOr<bool> more = reader_->Next(&item.record);
-      if (!more.ok()) return more.status();
+      if (!more.ok()) {
+        if (!skip_broken_shards_) return more.status();
+        on_broken_(more.status());
+        reader_.reset();
+        continue;
+      }
       if (!*more) {
         reader_.reset();
         continue;
@@ -75,6 +88,8 @@ class WoRecordStream {
 
  private:
   std::vector<std::string> shards_;
+  bool skip_broken_shards_;
+  std::function<void(const absl::Status&)> on_broken_;
   size_t next_shard_ = 0;
   std::optional<waymo::TfRecordReader> reader_;
 };
@@ -98,7 +113,9 @@ void ProcessBatch(const ImportOptions& options, const std::vector<WorkItem>& bat
       absl::StatusOr<homogenize::HomogenizeOutcome> outcome =
           homogenize::Homogenize(*raw, options.homogenize);
       if (!outcome.ok()) {
-        results[i].status = outcome.status();
+        results[i].status = absl::Status(
+            outcome.status().code(),
+            absl::StrCat(batch[i].where, ": ", std::string(outcome.status().message())));
         continue;
       }
       results[i].outcome = std::move(*outcome);
@@ -120,8 +137,7 @@ absl::StatusOr<ImportSummary> RunImport(
   if (requested.threads < 1) return absl::InvalidArgumentError("--threads must be at least 1");
   ImportOptions options = requested;
   if (!options.homogenize.horizon_steps) {
-    options.homogenize.horizon_steps =
-        options.dataset == scene::DatasetId::kArgoverse2 ? kA2FutureSteps : kWoFutureSteps;
+    options.homogenize.horizon_steps = homogenize::DefaultHorizonSteps(options.dataset);
   }
   const auto start = std::chrono::steady_clock::now();
   absl::StatusOr<RawSources> sources = FindRawSources(options.raw_paths);
@@ -148,7 +164,12 @@ absl::StatusOr<ImportSummary> RunImport(
 
   ImportSummary summary;
   const int64_t total = a2 ? static_cast<int64_t>(sources->a2_scenario_dirs.size()) : 0;
-  WoRecordStream records(sources->wo_shards);
+  WoRecordStream records(sources->wo_shards, options.skip_invalid,
+                         [&summary, &on_skipped](const absl::Status& status) {
+                           ++summary.report.scenes_in;
+                           ++summary.report.dropped["invalid_input"];
+                           if (on_skipped) on_skipped(status);
+                         });
   size_t next_dir = 0;
   std::vector<WorkItem> batch;
   std::vector<ItemResult> results;

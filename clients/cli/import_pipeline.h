@@ -7,7 +7,9 @@
 // The cache file appears only when the whole import succeeded (the writer renames a temporary
 // file at the end). A raw scene that cannot be read or fails validation stops the import with that
 // error, unless `skip_invalid` is set: then it is counted under dropped["invalid_input"] and its
-// error is passed to `on_skipped`.
+// error is passed to `on_skipped`. A WO shard whose framing breaks (CRC mismatch, truncation) is
+// one such scene: the records after the break cannot be found, so the rest of that shard is lost.
+// Errors name the scenario directory or the shard and record offset.
 #ifndef TRAJBENCH_CLIENTS_CLI_IMPORT_PIPELINE_H_
 #define TRAJBENCH_CLIENTS_CLI_IMPORT_PIPELINE_H_
 

@@ -40,17 +40,32 @@ std::string FirstBytes(const std::string& path, size_t n) {
   return bytes;
 }
 
-// The map JSON beside an A2 scenario parquet, or "" when there is none.
+// The map JSON beside an A2 scenario parquet (log_map_archive_<id>.json for
+// scenario_<id>.parquet), or "" when there is none.
 std::string SiblingMapJson(const std::string& parquet_path) {
+  const fs::path path(parquet_path);
+  const std::string stem = path.stem().string();
+  if (stem.rfind("scenario_", 0) != 0) return "";
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  const fs::path map = dir / absl::StrCat("log_map_archive_", stem.substr(9), ".json");
   std::error_code error;
-  for (const fs::directory_entry& entry :
-       fs::directory_iterator(fs::path(parquet_path).parent_path(), error)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("log_map_archive_", 0) == 0 && entry.path().extension() == ".json") {
-      return entry.path().string();
-    }
+  return fs::is_regular_file(map, error) ? map.string() : "";
+}
+
+// Sets extra[key] = value, or "mixed" when an earlier path set another value.
+void SetOrMix(SceneSummary& summary, const std::string& key, const nlohmann::json& value) {
+  if (!summary.extra.contains(key)) {
+    summary.extra[key] = value;
+  } else if (summary.extra[key] != value) {
+    summary.extra[key] = "mixed";
   }
-  return "";
+}
+
+void AddCounts(SceneSummary& summary, const std::string& key,
+               const std::map<std::string, int64_t>& counts) {
+  nlohmann::json& sum = summary.extra[key];
+  if (sum.is_null()) sum = nlohmann::json::object();
+  for (const auto& [name, n] : counts) sum[name] = sum.value(name, int64_t{0}) + n;
 }
 
 absl::Status InspectA2Submission(const argoverse2::ParquetTable& table, SceneSummary& summary) {
@@ -95,15 +110,20 @@ absl::Status InspectParquet(const std::string& path, SceneSummary& summary,
   summary.extra["rows"] = summary.extra.value("rows", int64_t{0}) + table->num_rows;
   nlohmann::json columns = nlohmann::json::array();
   for (const argoverse2::ParquetColumn& column : table->columns) columns.push_back(column.name);
-  summary.extra["columns"] = columns;
+  SetOrMix(summary, "columns", columns);
   return absl::OkStatus();
 }
 
 absl::Status InspectWoShard(const std::string& path, SceneSummary& summary) {
-  absl::StatusOr<std::vector<scene::RawScene>> scenes = waymo::ReadWoScenarioFile(path);
-  if (!scenes.ok()) return scenes.status();
-  for (const scene::RawScene& raw : *scenes) AddRawScene(raw, summary);
-  return absl::OkStatus();
+  absl::StatusOr<waymo::WoScenarioFileReader> reader = waymo::WoScenarioFileReader::Open(path);
+  if (!reader.ok()) return reader.status();
+  scene::RawScene raw;
+  while (true) {
+    absl::StatusOr<bool> more = reader->Next(&raw);
+    if (!more.ok()) return more.status();
+    if (!*more) return absl::OkStatus();
+    AddRawScene(raw, summary);
+  }
 }
 
 // A binproto is a Sim-Agents submission unless it fails the Sim-Agents rules and passes the motion
@@ -146,13 +166,13 @@ absl::Status InspectCache(const std::string& path, SceneSummary& summary) {
       cache::SceneCacheReader::Open(path);
   if (!reader.ok()) return reader.status();
   const cache::CacheHeader& header = (*reader)->header();
-  summary.extra["protocol"] = header.protocol;
-  summary.extra["task"] = header.task;
-  summary.extra["source"] = std::string(scene::DatasetIdName(header.source));
-  summary.extra["split"] = header.split;
-  summary.extra["num_history_steps"] = header.num_history_steps;
-  summary.extra["horizon_steps"] = header.horizon_steps;
-  summary.extra["dropped"] = header.dropped;
+  SetOrMix(summary, "protocol", header.protocol);
+  SetOrMix(summary, "task", header.task);
+  SetOrMix(summary, "source", std::string(scene::DatasetIdName(header.source)));
+  SetOrMix(summary, "split", header.split);
+  SetOrMix(summary, "num_history_steps", header.num_history_steps);
+  SetOrMix(summary, "horizon_steps", header.horizon_steps);
+  AddCounts(summary, "dropped", header.dropped);
   for (int64_t i = 0; i < (*reader)->size(); ++i) {
     absl::StatusOr<scene::Scene> scene = (*reader)->Read(i);
     if (!scene.ok()) return scene.status();
@@ -182,8 +202,10 @@ absl::Status InspectPath(const std::string& path, SceneSummary& summary,
   if (!fs::is_regular_file(path, error)) {
     return absl::NotFoundError("no such file or directory");
   }
-  if (FirstBytes(path, 4) == "PAR1") return InspectParquet(path, summary, kinds);
   const std::string name = fs::path(path).filename().string();
+  if (FirstBytes(path, 4) == "PAR1" || fs::path(path).extension() == ".parquet") {
+    return InspectParquet(path, summary, kinds);
+  }
   if (name.find(".binproto") != std::string::npos) return InspectSubmission(path, summary, kinds);
   if (IsWoShardName(path)) {
     kinds.insert("wo_scenario");
@@ -248,6 +270,12 @@ void AddInspectCommand(CLI::App& app, int& exit_code) {
                       "Print the canonical row dump of a parquet file");
   command->callback([request, command, &exit_code] {
     if (!request->dump_rows.empty()) {
+      if (!request->paths.empty() || request->json) {
+        std::cerr << "trajbench inspect: --dump-rows takes one parquet file and no other "
+                     "argument\n";
+        exit_code = 2;
+        return;
+      }
       exit_code = RunDumpRows(request->dump_rows);
     } else if (request->paths.empty()) {
       std::cerr << "trajbench inspect: give a PATH or --dump-rows FILE\n" << command->help();

@@ -58,6 +58,12 @@ void ProgressBar::Update(int64_t done) {
   Draw(false);
 }
 
+void ProgressBar::Print(const std::string& line) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::fprintf(stderr, "%s%s\n", enabled_ && !finished_ ? "\r\033[K" : "", line.c_str());
+  if (!finished_) Draw(false);
+}
+
 void ProgressBar::Finish() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_) return;

@@ -23,6 +23,8 @@ class ProgressBar {
   void SetTotal(int64_t total);
   // Records that `done` items are finished.
   void Update(int64_t done);
+  // Writes `line` (and a newline) to stderr above the bar, whether or not the bar is drawn.
+  void Print(const std::string& line);
   // Draws the final state and ends the line (also done by the destructor).
   void Finish();
 

@@ -74,8 +74,15 @@ absl::StatusOr<RawSources> FindRawSources(const std::vector<std::string>& paths)
           absl::StrCat(path, ": holds no A2 scenario directory and no WO *.tfrecord* shard"));
     }
   }
-  std::sort(sources.a2_scenario_dirs.begin(), sources.a2_scenario_dirs.end());
-  std::sort(sources.wo_shards.begin(), sources.wo_shards.end());
+  for (std::vector<std::string>* found : {&sources.a2_scenario_dirs, &sources.wo_shards}) {
+    for (std::string& entry : *found) {
+      std::error_code error;
+      const fs::path canonical = fs::weakly_canonical(entry, error);
+      if (!error) entry = canonical.string();
+    }
+    std::sort(found->begin(), found->end());
+    found->erase(std::unique(found->begin(), found->end()), found->end());
+  }
   return sources;
 }
 

@@ -1,7 +1,8 @@
 // Finds the raw dataset files under the paths a user names (`inspect`, `import`): A2 scenario
 // directories (holding scenario_<id>.parquet) and WO TFRecord shards (*.tfrecord*). A path may be
 // a scenario directory, a shard, or a directory searched recursively for either. Results are
-// sorted so that every run visits the scenes in the same order.
+// canonical paths, sorted and without repeats (overlapping paths name each scene once), so that
+// every run visits the scenes in the same order.
 #ifndef TRAJBENCH_CLIENTS_CLI_RAW_SOURCES_H_
 #define TRAJBENCH_CLIENTS_CLI_RAW_SOURCES_H_
 
@@ -23,7 +24,8 @@ bool IsA2ScenarioDir(const std::string& dir);
 // Whether the file name looks like a WO scenario shard ("*.tfrecord" or "*.tfrecord-*").
 bool IsWoShardName(const std::string& path);
 
-// Fails with NotFound naming the path when a path does not exist or holds neither kind.
+// Fails naming the path: NotFound when it does not exist or is a directory holding neither kind,
+// InvalidArgument when it is a regular file that is not a shard.
 absl::StatusOr<RawSources> FindRawSources(const std::vector<std::string>& paths);
 
 }  // namespace trajbench::cli

@@ -17,7 +17,7 @@
 namespace trajbench::cli {
 
 struct SceneSummary {
-  std::string kind;  // a2_scenario, wo_scenarios, scene_cache, wo_sim_agents_submission, ...
+  std::string kind;  // a2_scenario, wo_scenario, scene_cache, wo_sim_agents_submission, ...
   int64_t scenes = 0;
   std::optional<int64_t> tracks;
   std::optional<std::map<std::string, int64_t>> tracks_by_type;

@@ -2,10 +2,12 @@
 
 #include <chrono>
 #include <cstdint>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <system_error>
 
 #include "absl/status/statusor.h"
 #include "clients/cli/progress_bar.h"
@@ -26,6 +28,13 @@ int RunSynth(const SynthRequest& request) {
   absl::StatusOr<synthetic::Domain> domain = synthetic::ParseDomain(request.domain);
   if (!domain.ok()) {
     std::cerr << "trajbench synth: " << domain.status().message() << "\n";
+    return 2;
+  }
+  std::error_code error;
+  if (std::filesystem::exists(request.out, error) &&
+      !std::filesystem::is_empty(request.out, error)) {
+    std::cerr << "trajbench synth: " << request.out
+              << " is not empty; choose a new directory (old scenes would mix with new ones)\n";
     return 2;
   }
   synthetic::SyntheticOptions options;

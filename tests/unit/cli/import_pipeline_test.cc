@@ -132,6 +132,26 @@ TEST_F(ImportPipelineTest, InvalidSceneFailsAndLeavesNoCache) {
   EXPECT_TRUE(fs::exists(options.out));
 }
 
+TEST_F(ImportPipelineTest, BrokenWoShardFailsOrLosesOnlyItsTail) {
+  const std::string raw = Synthesize(synthetic::Domain::kWo, 4);
+  const fs::path shard = *fs::directory_iterator(raw);
+  // Flip one byte near the end: the last record's data CRC no longer matches.
+  std::string bytes = FileBytes(shard.string());
+  bytes[bytes.size() - 10] ^= 0x55;
+  std::ofstream(shard, std::ios::binary | std::ios::trunc) << bytes;
+  ImportOptions options = Options(scene::DatasetId::kWaymo, raw, "wo.cache");
+  absl::StatusOr<ImportSummary> summary = RunImport(options);
+  ASSERT_FALSE(summary.ok());
+  EXPECT_THAT(std::string(summary.status().message()), HasSubstr(shard.filename().string()));
+  EXPECT_FALSE(fs::exists(options.out));
+
+  options.skip_invalid = true;
+  summary = RunImport(options);
+  ASSERT_TRUE(summary.ok()) << summary.status();
+  EXPECT_EQ(summary->report.scenes_in, 4);  // three records read, then the broken one
+  EXPECT_EQ(summary->report.dropped.at("invalid_input"), 1);
+}
+
 TEST_F(ImportPipelineTest, WrongDatasetForTheFilesIsNamed) {
   const std::string raw = Synthesize(synthetic::Domain::kA2, 1);
   absl::StatusOr<ImportSummary> summary =

@@ -68,6 +68,16 @@ TEST_F(RawSourcesTest, AcceptsAScenarioDirAndAShardDirectly) {
   EXPECT_THAT(sources->wo_shards, ElementsAre(shard));
 }
 
+TEST_F(RawSourcesTest, OverlappingPathsNameEachSceneOnce) {
+  Touch("a2/a/scenario_a.parquet");
+  Touch("a2/b/scenario_b.parquet");
+  absl::StatusOr<RawSources> sources = FindRawSources(
+      {(root_ / "a2").string(), (root_ / "a2/a").string(), (root_ / "a2/./b").string()});
+  ASSERT_TRUE(sources.ok()) << sources.status();
+  EXPECT_THAT(sources->a2_scenario_dirs,
+              ElementsAre((root_ / "a2/a").string(), (root_ / "a2/b").string()));
+}
+
 TEST_F(RawSourcesTest, MissingPathIsNamed) {
   const std::string missing = (root_ / "nothing").string();
   absl::StatusOr<RawSources> sources = FindRawSources({missing});
