@@ -7,7 +7,9 @@ foreach(source ${benches})
   add_executable(${stem} ${source})
   set_target_properties(${stem} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   target_link_libraries(${stem} PRIVATE trajbench::poly trajbench::argoverse2 trajbench::waymo
-    trajbench::homogenize trajbench::cache trajbench::synthetic trajbench::cli benchmark::benchmark_main)
+    trajbench::homogenize trajbench::cache trajbench::synthetic trajbench::cli trajbench::metrics_marginal
+    trajbench::metrics_realism trajbench::metrics_waymo_motion trajbench::metrics_stats
+    benchmark::benchmark_main)
   add_test(NAME bench.${stem}.smoke
            COMMAND ${stem} --benchmark_min_time=0 --benchmark_repetitions=1
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

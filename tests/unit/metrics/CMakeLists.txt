@@ -1,0 +1,6 @@
+add_subdirectory(core)
+add_subdirectory(sim_agents)
+add_subdirectory(marginal)
+add_subdirectory(realism)
+add_subdirectory(waymo_motion)
+add_subdirectory(stats)

@@ -1,0 +1,1 @@
+trajbench_unit_tests(metrics_marginal DEPS trajbench::metrics_marginal)

@@ -1,0 +1,1 @@
+trajbench_unit_tests(metrics_realism DEPS trajbench::metrics_realism)

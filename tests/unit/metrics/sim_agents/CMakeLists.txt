@@ -1,0 +1,1 @@
+trajbench_unit_tests(metrics_sim_agents DEPS trajbench::metrics_sim_agents)

@@ -1,0 +1,1 @@
+trajbench_unit_tests(metrics_waymo_motion DEPS trajbench::metrics_waymo_motion)
