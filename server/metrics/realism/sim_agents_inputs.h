@@ -17,14 +17,17 @@ namespace trajbench::metrics {
 // evaluated: the ego (WO sdc) and the tracks to predict (WO tracks_to_predict; A2 scored and focal
 // tracks). Boxes: the current-step sizes (A2: the per-type defaults). Road edges: WO road edges;
 // A2 the boundary of the union of the drivable areas. Signal lanes: WO surface-street lanes,
-// signal states sliced / padded to num_steps(). InvalidArgument when the scene is shorter than
-// current_step + 1 + num_future_steps (naming both) or has no road edge.
+// signal states sliced / padded (with steps of no signal) to num_steps(); a signal without a stop
+// point keeps (0, 0, 0). An ego or scored track invalid at the current step is not simulated and
+// so not evaluated. dt is the mean timestamp spacing over the log's steps. InvalidArgument when the
+// scene is shorter than current_step + 1 + num_future_steps (naming both) or has no road edge.
 absl::StatusOr<SimAgentsLog> SimAgentsLogFromRawScene(const scene::RawScene& raw, int current_step,
                                                       int num_future_steps);
 
 // Homogenized protocol: history rows then future rows (current step = num_history_steps - 1 in
 // the log's own numbering), z = 0 everywhere, boxes and evaluation map from SceneTruth; simulated
-// objects are the agents valid at the current step, evaluated ones SceneTruth::evaluated_agents.
+// objects are the agents valid at the current step, evaluated ones SceneTruth::evaluated_agents
+// (those among them). InvalidArgument when ValidateScene fails or there is no road edge.
 absl::StatusOr<SimAgentsLog> SimAgentsLogFromScene(const scene::Scene& scene);
 
 // The rollouts of one SimAgentsScenarioRollouts, matched to the log's objects by id:
