@@ -1,2 +1,2 @@
 trajbench_module(waymo DEPS trajbench::scene trajbench::waymo_proto absl::status absl::statusor
-  absl::strings)
+  absl::strings LibArchive::LibArchive)
