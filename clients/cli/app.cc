@@ -7,6 +7,7 @@
 #include "clients/cli/import_command.h"
 #include "clients/cli/inspect_command.h"
 #include "clients/cli/poly_fit_command.h"
+#include "clients/cli/score_command.h"
 #include "clients/cli/synth_command.h"
 
 namespace trajbench::cli {
@@ -22,6 +23,7 @@ int RunApp(int argc, char** argv) {
   AddSynthCommand(app, exit_code);
   AddInspectCommand(app, exit_code);
   AddImportCommand(app, exit_code);
+  AddScoreCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

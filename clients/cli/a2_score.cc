@@ -1,0 +1,199 @@
+#include "clients/cli/a2_score.h"
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "clients/cli/a2_forecast_prediction.h"
+#include "clients/cli/producer_workers.h"
+#include "clients/cli/raw_sources.h"
+#include "datasets/argoverse2/a2_scenario_reader.h"
+#include "datasets/argoverse2/a2_submission.h"
+#include "datasets/homogenize/homogenizer.h"
+#include "datasets/scene/status_macros.h"
+#include "server/metrics/marginal/joint_metrics.h"
+#include "server/metrics/marginal/marginal_metrics.h"
+#include "server/metrics/stats/metric_accumulator.h"
+#include "server/metrics/stats/scene_subsets.h"
+
+namespace trajbench::cli {
+namespace {
+
+constexpr int kA2FutureSteps = 60;
+constexpr size_t kMissingIdsShown = 5;
+
+struct ForecastItem {
+  argoverse2::A2ScenarioForecast forecast;
+  std::string source;
+};
+
+absl::StatusOr<std::map<std::string, std::string>> TruthDirectories(
+    const std::vector<std::string>& paths) {
+  TRAJBENCH_ASSIGN_OR_RETURN(const RawSources sources, FindRawSources(paths));
+  if (!sources.wo_shards.empty()) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        sources.wo_shards.front(), ": a WO shard is no truth for a2 (A2 scenario directories)"));
+  }
+  std::map<std::string, std::string> dirs;
+  for (const std::string& dir : sources.a2_scenario_dirs) {
+    const std::string id = std::filesystem::path(dir).filename().string();
+    const auto [it, inserted] = dirs.try_emplace(id, dir);
+    if (!inserted) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "scenario '", id, "' has two truth directories: ", it->second, " and ", dir));
+    }
+  }
+  if (dirs.empty()) return absl::NotFoundError("no A2 scenario directory among the truth paths");
+  return dirs;
+}
+
+absl::StatusOr<std::set<std::string>> ChooseSubset(const ScoreOptions& options,
+                                                   const std::map<std::string, std::string>& dirs) {
+  std::vector<std::string> ids;
+  for (const auto& [id, dir] : dirs) ids.push_back(id);
+  switch (options.subset) {
+    case ScoreSubset::kAll:
+      return std::set<std::string>(ids.begin(), ids.end());
+    case ScoreSubset::kR20P: {
+      TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<std::string> chosen,
+                                 metrics::SelectR20P(std::move(ids), options.subset_seed));
+      return std::set<std::string>(chosen.begin(), chosen.end());
+    }
+    case ScoreSubset::kC500:
+      break;
+  }
+  return absl::InvalidArgumentError(
+      "subset c500 is chosen by Sim Agents realism and applies to waymo-sim-agents only");
+}
+
+// The metrics of one forecast against the scenario in `dir`.
+absl::StatusOr<metrics::SceneMetrics> ScoreForecast(const argoverse2::A2ScenarioForecast& forecast,
+                                                    const std::string& dir) {
+  TRAJBENCH_ASSIGN_OR_RETURN(const scene::RawScene raw, argoverse2::ReadA2ScenarioDir(dir));
+  if (raw.scenario_id != forecast.scenario_id) {
+    return absl::InvalidArgumentError(absl::StrCat(dir, " holds scenario '", raw.scenario_id,
+                                                   "', not '", forecast.scenario_id,
+                                                   "' as its name says"));
+  }
+  const bool joint = forecast.tracks.size() > 1;
+  homogenize::HomogenizeOptions protocol;
+  protocol.task = joint ? homogenize::Task::kJoint : homogenize::Task::kMarginal;
+  protocol.horizon_steps = kA2FutureSteps;
+  protocol.fit_history_curves = false;
+  protocol.fit_map_pieces = false;
+  TRAJBENCH_ASSIGN_OR_RETURN(const homogenize::HomogenizeOutcome outcome,
+                             homogenize::Homogenize(raw, protocol));
+  if (!outcome.scene) {
+    return absl::FailedPreconditionError(
+        absl::StrCat("the protocol drops the scene (", outcome.drop_reason, ")"));
+  }
+  const scene::Scene& scene = *outcome.scene;
+  TRAJBENCH_ASSIGN_OR_RETURN(const metrics::Prediction prediction,
+                             PredictionFromA2Forecast(scene, forecast));
+  if (!joint) {
+    const int target = scene.input.target_agents.front();
+    if (prediction.agents.front() != target) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("the forecast's only track ", forecast.tracks.front().track_id,
+                       " is not the focal track ", scene.input.agents[target].native_id));
+    }
+    return metrics::ScoreMarginal(scene, prediction);
+  }
+  return metrics::ScoreJoint(scene, prediction);
+}
+
+}  // namespace
+
+absl::Status ScoreA2Submissions(const ScoreOptions& options, const ScoreProgress& progress,
+                                ScoreResult* result) {
+  TRAJBENCH_ASSIGN_OR_RETURN(const auto dirs, TruthDirectories(options.truth_paths));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::set<std::string> subset, ChooseSubset(options, dirs));
+  if (subset.empty()) {
+    return absl::FailedPreconditionError(absl::StrCat("the subset ",
+                                                      ScoreSubsetName(options.subset), " of the ",
+                                                      dirs.size(), " truth scenarios is empty"));
+  }
+  result->config = "a2-official";
+  result->truth_scenarios = static_cast<int64_t>(dirs.size());
+  result->subset_scenarios = static_cast<int64_t>(subset.size());
+
+  metrics::MetricAccumulator accumulator;
+  std::mutex mutex;
+  std::map<std::string, std::string> seen;  // scenario id -> submission file
+  std::atomic<int64_t> done{0};
+  if (progress) progress("score", 0, result->subset_scenarios);
+  const auto produce = [&](const std::function<bool(ForecastItem)>& push) -> absl::Status {
+    for (const std::string& path : options.submission_paths) {
+      TRAJBENCH_ASSIGN_OR_RETURN(argoverse2::A2Submission submission,
+                                 argoverse2::ReadA2Submission(path, kA2FutureSteps));
+      for (argoverse2::A2ScenarioForecast& forecast : submission.scenarios) {
+        const std::string id = forecast.scenario_id;
+        const auto [it, inserted] = seen.try_emplace(id, path);
+        if (!inserted) {
+          return absl::InvalidArgumentError(absl::StrCat(
+              "scenario '", id, "' occurs twice in the submission: ", it->second, " and ", path));
+        }
+        if (dirs.count(id) == 0) {
+          return absl::NotFoundError(
+              absl::StrCat("scenario '", id, "' of ", path, " has no truth directory"));
+        }
+        if (subset.count(id) == 0) {
+          ++result->skipped_scenarios;
+          continue;
+        }
+        if (!push(ForecastItem{std::move(forecast), path})) {
+          return absl::CancelledError("scoring stopped");
+        }
+      }
+    }
+    return absl::OkStatus();
+  };
+  const auto work = [&](ForecastItem& item) -> absl::Status {
+    const std::string& id = item.forecast.scenario_id;
+    absl::StatusOr<metrics::SceneMetrics> row = ScoreForecast(item.forecast, dirs.at(id));
+    if (!row.ok()) {
+      return absl::Status(row.status().code(),
+                          absl::StrCat("scenario '", id, "' of ", item.source, ": ",
+                                       std::string(row.status().message())));
+    }
+    row->scene_id = id;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      TRAJBENCH_RETURN_IF_ERROR(accumulator.Add(*row));
+    }
+    const int64_t count = ++done;
+    if (progress) progress("score", count, result->subset_scenarios);
+    return absl::OkStatus();
+  };
+  TRAJBENCH_RETURN_IF_ERROR(RunProducerWorkers<ForecastItem>(
+      options.threads, static_cast<size_t>(2 * std::max(options.threads, 1)), produce, work));
+
+  std::vector<std::string> examples;
+  for (const std::string& id : subset) {
+    if (seen.count(id) > 0) continue;
+    ++result->missing_scenarios;
+    if (examples.size() < kMissingIdsShown) examples.push_back(absl::StrCat("'", id, "'"));
+  }
+  if (result->missing_scenarios > 0 && !options.allow_missing) {
+    return absl::FailedPreconditionError(
+        absl::StrCat(result->missing_scenarios, " of ", subset.size(),
+                     " truth scenarios have no forecast in the submission (first: ",
+                     absl::StrJoin(examples, ", "), "); --allow-missing scores the others"));
+  }
+  result->scenarios = done.load();
+  if (result->scenarios == 0) {
+    return absl::FailedPreconditionError("no scenario of the submission was scored");
+  }
+  for (const auto& [key, value] : accumulator.Aggregate().values) {
+    result->metrics[key] = value.value;
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace trajbench::cli
