@@ -40,8 +40,15 @@ absl::StatusOr<metrics::Prediction> PredictionFromA2Forecast(
     const argoverse2::A2TrackForecast& track = forecast.tracks[a];
     const scene::AgentHistory& agent = input.agents[prediction.agents[a]];
     const int last = input.num_history_steps - 1;
+    if (track.x.size() != forecast.probabilities.size() ||
+        track.y.size() != forecast.probabilities.size()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("scenario ", forecast.scenario_id, ": track ", track.track_id, " has ",
+                       track.x.size(), " worlds, the scenario ", forecast.probabilities.size()));
+    }
     for (int m = 0; m < prediction.num_modes; ++m) {
-      if (static_cast<int>(track.x[m].size()) != prediction.num_steps) {
+      if (static_cast<int>(track.x[m].size()) != prediction.num_steps ||
+          track.y[m].size() != track.x[m].size()) {
         return absl::InvalidArgumentError(absl::StrCat(
             "scenario ", forecast.scenario_id, ": track ", track.track_id, " has ",
             track.x[m].size(), " steps, the scene's horizon is ", prediction.num_steps));

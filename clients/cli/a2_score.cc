@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -72,9 +73,10 @@ absl::StatusOr<std::set<std::string>> ChooseSubset(const ScoreOptions& options,
       "subset c500 is chosen by Sim Agents realism and applies to waymo-sim-agents only");
 }
 
-// The metrics of one forecast against the scenario in `dir`.
-absl::StatusOr<metrics::SceneMetrics> ScoreForecast(const argoverse2::A2ScenarioForecast& forecast,
-                                                    const std::string& dir) {
+// The metrics of one forecast against the scenario in `dir`; nullopt when the protocol drops the
+// scene (e.g. a focal track that is not observed over all 110 steps).
+absl::StatusOr<std::optional<metrics::SceneMetrics>> ScoreForecast(
+    const argoverse2::A2ScenarioForecast& forecast, const std::string& dir) {
   TRAJBENCH_ASSIGN_OR_RETURN(const scene::RawScene raw, argoverse2::ReadA2ScenarioDir(dir));
   if (raw.scenario_id != forecast.scenario_id) {
     return absl::InvalidArgumentError(absl::StrCat(dir, " holds scenario '", raw.scenario_id,
@@ -89,11 +91,11 @@ absl::StatusOr<metrics::SceneMetrics> ScoreForecast(const argoverse2::A2Scenario
   protocol.fit_map_pieces = false;
   TRAJBENCH_ASSIGN_OR_RETURN(const homogenize::HomogenizeOutcome outcome,
                              homogenize::Homogenize(raw, protocol));
-  if (!outcome.scene) {
-    return absl::FailedPreconditionError(
-        absl::StrCat("the protocol drops the scene (", outcome.drop_reason, ")"));
-  }
+  if (!outcome.scene) return std::nullopt;
   const scene::Scene& scene = *outcome.scene;
+  if (scene.input.target_agents.empty()) {
+    return absl::FailedPreconditionError("the homogenized scene has no target");
+  }
   TRAJBENCH_ASSIGN_OR_RETURN(const metrics::Prediction prediction,
                              PredictionFromA2Forecast(scene, forecast));
   if (!joint) {
@@ -120,6 +122,7 @@ absl::Status ScoreA2Submissions(const ScoreOptions& options, const ScoreProgress
                                                       dirs.size(), " truth scenarios is empty"));
   }
   result->config = "a2-official";
+  if (options.subset != ScoreSubset::kAll) result->subset_ids.assign(subset.begin(), subset.end());
   result->truth_scenarios = static_cast<int64_t>(dirs.size());
   result->subset_scenarios = static_cast<int64_t>(subset.size());
 
@@ -156,16 +159,21 @@ absl::Status ScoreA2Submissions(const ScoreOptions& options, const ScoreProgress
   };
   const auto work = [&](ForecastItem& item) -> absl::Status {
     const std::string& id = item.forecast.scenario_id;
-    absl::StatusOr<metrics::SceneMetrics> row = ScoreForecast(item.forecast, dirs.at(id));
+    absl::StatusOr<std::optional<metrics::SceneMetrics>> row =
+        ScoreForecast(item.forecast, dirs.at(id));
     if (!row.ok()) {
       return absl::Status(row.status().code(),
                           absl::StrCat("scenario '", id, "' of ", item.source, ": ",
                                        std::string(row.status().message())));
     }
-    row->scene_id = id;
     {
       std::lock_guard<std::mutex> lock(mutex);
-      TRAJBENCH_RETURN_IF_ERROR(accumulator.Add(*row));
+      if (row->has_value()) {
+        (*row)->scene_id = id;
+        TRAJBENCH_RETURN_IF_ERROR(accumulator.Add(**row));
+      } else {
+        ++result->dropped_scenarios;
+      }
     }
     const int64_t count = ++done;
     if (progress) progress("score", count, result->subset_scenarios);
@@ -186,14 +194,11 @@ absl::Status ScoreA2Submissions(const ScoreOptions& options, const ScoreProgress
                      " truth scenarios have no forecast in the submission (first: ",
                      absl::StrJoin(examples, ", "), "); --allow-missing scores the others"));
   }
-  result->scenarios = done.load();
+  result->scenarios = done.load() - result->dropped_scenarios;
   if (result->scenarios == 0) {
     return absl::FailedPreconditionError("no scenario of the submission was scored");
   }
-  for (const auto& [key, value] : accumulator.Aggregate().values) {
-    result->metrics[key] = value.value;
-  }
-  return absl::OkStatus();
+  return SetAggregateMetrics(accumulator, options.subset_seed, result);
 }
 
 }  // namespace trajbench::cli

@@ -11,9 +11,10 @@
 // tracks), the forecast becomes a Prediction (a2_forecast_prediction.h) and is scored with
 // ScoreMarginal or ScoreJoint. Metrics: MetricAccumulator's aggregate (thesis keys and the
 // official `a2.` keys side by side).
-// Errors follow score_pipeline.h: a forecast without truth (NotFound), a scenario in two files, a
-// subset scenario missing from the submission (unless allow_missing), a forecast that does not fit
-// its scene, a scene the protocol drops (naming the reason) — each naming the scenario and file.
+// A scene the protocol drops (e.g. a focal track not observed over all 110 steps) is counted in
+// dropped_scenarios and not scored. Errors follow score_pipeline.h: a forecast without truth
+// (NotFound), a scenario in two files, a subset scenario missing from the submission (unless
+// allow_missing), a forecast that does not fit its scene — each naming the scenario and file.
 #ifndef TRAJBENCH_CLIENTS_CLI_A2_SCORE_H_
 #define TRAJBENCH_CLIENTS_CLI_A2_SCORE_H_
 

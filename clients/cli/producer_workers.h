@@ -7,6 +7,9 @@
 // and calls `work(item)`. The first error, from the producer or from any worker, stops the run:
 // items still queued are dropped, the producer's next push returns false, and that error is
 // returned once every thread has finished. `work` is called concurrently from several threads.
+// An exception from `produce` or `work` (e.g. std::bad_alloc on a huge input) is such an error
+// (Internal, with its message), and a thread that cannot be started is ResourceExhausted: nothing
+// escapes, and every started thread is joined before the function returns.
 #ifndef TRAJBENCH_CLIENTS_CLI_PRODUCER_WORKERS_H_
 #define TRAJBENCH_CLIENTS_CLI_PRODUCER_WORKERS_H_
 
@@ -14,6 +17,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -21,8 +25,21 @@
 #include <vector>
 
 #include "absl/status/status.h"
+#include "absl/strings/str_cat.h"
 
 namespace trajbench::cli {
+
+// `call()` as a status, an escaping exception becoming an Internal error.
+template <typename Call>
+absl::Status StatusOfCall(const Call& call) {
+  try {
+    return call();
+  } catch (const std::exception& exception) {
+    return absl::InternalError(absl::StrCat("unexpected exception: ", exception.what()));
+  } catch (...) {
+    return absl::InternalError("unexpected exception");
+  }
+}
 
 template <typename Item>
 absl::Status RunProducerWorkers(
@@ -61,7 +78,7 @@ absl::Status RunProducerWorkers(
         queue.pop_front();
         changed.notify_all();
       }
-      if (absl::Status status = work(item); !status.ok()) {
+      if (absl::Status status = StatusOfCall([&] { return work(item); }); !status.ok()) {
         fail(status);
         return;
       }
@@ -70,9 +87,19 @@ absl::Status RunProducerWorkers(
 
   std::vector<std::thread> workers;
   workers.reserve(static_cast<size_t>(std::max(threads, 1)));
-  for (int i = 0; i < std::max(threads, 1); ++i) workers.emplace_back(worker);
-  const absl::Status produced = produce(push);
-  if (!produced.ok()) fail(produced);
+  for (int i = 0; i < std::max(threads, 1); ++i) {
+    try {
+      workers.emplace_back(worker);
+    } catch (const std::exception& exception) {
+      fail(absl::ResourceExhaustedError(
+          absl::StrCat("cannot start worker thread ", i + 1, ": ", exception.what())));
+      break;
+    }
+  }
+  if (!workers.empty() && first_error.ok()) {
+    const absl::Status produced = StatusOfCall([&] { return produce(push); });
+    if (!produced.ok()) fail(produced);
+  }
   {
     std::lock_guard<std::mutex> lock(mutex);
     producing = false;

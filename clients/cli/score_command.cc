@@ -129,6 +129,10 @@ int RunScoreCommand(const ScoreRequest& request) {
 nlohmann::json ScoreResultToJson(const ScoreResult& result) {
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& [key, value] : result.metrics) metrics[key] = value;
+  nlohmann::json intervals = nlohmann::json::object();
+  for (const auto& [key, interval] : result.intervals) {
+    intervals[key] = {interval.first, interval.second};
+  }
   return nlohmann::json{
       {"format", ScoreFormatName(result.format)},
       {"config", result.config},
@@ -138,8 +142,11 @@ nlohmann::json ScoreResultToJson(const ScoreResult& result) {
       {"subset_scenarios", result.subset_scenarios},
       {"missing_scenarios", result.missing_scenarios},
       {"skipped_scenarios", result.skipped_scenarios},
+      {"dropped_scenarios", result.dropped_scenarios},
       {"seconds", result.seconds},
       {"metrics", metrics},
+      {"intervals95", intervals},
+      {"subset_ids", result.subset_ids},
   };
 }
 
@@ -153,7 +160,12 @@ std::string FormatScoreTable(const ScoreResult& result) {
       {"missing_scenarios", absl::StrCat(result.missing_scenarios)},
   };
   for (const std::string& key : OrderedMetricKeys(result)) {
-    rows.emplace_back(key, absl::StrFormat("%.6f", result.metrics.at(key)));
+    std::string value = absl::StrFormat("%.6f", result.metrics.at(key));
+    if (auto it = result.intervals.find(key); it != result.intervals.end()) {
+      absl::StrAppend(&value,
+                      absl::StrFormat("  [%.6f, %.6f]", it->second.first, it->second.second));
+    }
+    rows.emplace_back(key, value);
   }
   size_t width = 0;
   for (const auto& [key, value] : rows) width = std::max(width, key.size());
@@ -168,7 +180,9 @@ void AddScoreCommand(CLI::App& app, int& exit_code) {
   auto request = std::make_shared<ScoreRequest>();
   CLI::App* command =
       app.add_subcommand("score", "Score an official challenge submission against ground truth");
-  command->add_option("--truth", request->truth, "WO scenario shards or directories of them")
+  command
+      ->add_option("--truth", request->truth,
+                   "WO scenario shards, A2 scenario directories, or directories of them")
       ->required()
       ->expected(1, -1);
   command
@@ -180,9 +194,9 @@ void AddScoreCommand(CLI::App& app, int& exit_code) {
   command->add_option("--format", request->format, "waymo-sim-agents, waymo-motion or a2")
       ->required()
       ->check(CLI::IsMember({"waymo-sim-agents", "waymo-motion", "a2"}));
-  command->add_option("--config", request->config, "Sim Agents realism config: 2024 or 2025")
+  command->add_option("--config", request->config, "Sim Agents realism config: 2023, 2024 or 2025")
       ->default_val("2025")
-      ->check(CLI::IsMember({"2024", "2025"}));
+      ->check(CLI::IsMember({"2023", "2024", "2025"}));
   command->add_option("--subset", request->subset, "all, r20p (random 20 %) or c500")
       ->default_val("all")
       ->check(CLI::IsMember({"all", "r20p", "c500"}));

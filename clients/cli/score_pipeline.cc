@@ -23,6 +23,7 @@
 #include "server/metrics/realism/realism_config.h"
 #include "server/metrics/realism/scene_realism.h"
 #include "server/metrics/realism/sim_agents_inputs.h"
+#include "server/metrics/stats/bootstrap.h"
 #include "server/metrics/stats/metric_accumulator.h"
 #include "server/metrics/stats/scene_subsets.h"
 #include "server/metrics/waymo_motion/motion_metrics_accumulator.h"
@@ -280,9 +281,7 @@ absl::Status ScoreSimAgents(const ScoreOptions& options, const Truth& truth,
   };
   TRAJBENCH_RETURN_IF_ERROR(
       StreamAndScore<Rollouts>(options, truth, parse, score, progress, result));
-  for (const auto& [key, value] : accumulator.Aggregate().values)
-    result->metrics[key] = value.value;
-  return absl::OkStatus();
+  return SetAggregateMetrics(accumulator, options.subset_seed, result);
 }
 
 absl::Status ScoreWaymoMotion(const ScoreOptions& options, const Truth& truth,
@@ -317,6 +316,21 @@ absl::Status ScoreWaymoMotion(const ScoreOptions& options, const Truth& truth,
 }
 
 }  // namespace
+
+absl::Status SetAggregateMetrics(const metrics::MetricAccumulator& accumulator, uint64_t seed,
+                                 ScoreResult* result) {
+  for (const auto& [key, value] : accumulator.Aggregate().values) {
+    result->metrics[key] = value.value;
+  }
+  metrics::BootstrapOptions bootstrap;
+  bootstrap.seed = seed;
+  TRAJBENCH_ASSIGN_OR_RETURN(const auto intervals,
+                             metrics::BootstrapIntervals(accumulator, bootstrap));
+  for (const auto& [key, interval] : intervals) {
+    result->intervals[key] = {interval.lower, interval.upper};
+  }
+  return absl::OkStatus();
+}
 
 absl::StatusOr<ScoreFormat> ParseScoreFormat(std::string_view name) {
   if (name == "waymo-sim-agents") return ScoreFormat::kWaymoSimAgents;
@@ -370,6 +384,9 @@ absl::StatusOr<ScoreResult> RunScore(const ScoreOptions& options, const ScorePro
     return result;
   }
   TRAJBENCH_ASSIGN_OR_RETURN(const Truth truth, PrepareTruth(options, progress));
+  if (options.subset != ScoreSubset::kAll) {
+    result.subset_ids.assign(truth.subset.begin(), truth.subset.end());
+  }
   if (options.format == ScoreFormat::kWaymoSimAgents) {
     TRAJBENCH_RETURN_IF_ERROR(ScoreSimAgents(options, truth, progress, &result));
   } else {

@@ -36,9 +36,11 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "server/metrics/stats/metric_accumulator.h"
 
 namespace trajbench::cli {
 
@@ -72,9 +74,19 @@ struct ScoreResult {
   int64_t scenarios = 0;                  // scored
   int64_t missing_scenarios = 0;          // of the subset, absent from the submission
   int64_t skipped_scenarios = 0;          // in the submission, outside the subset
+  int64_t dropped_scenarios = 0;          // a2: scenes the homogenization protocol drops
   std::map<std::string, double> metrics;  // key -> dataset value
+  // key -> seeded bootstrap 95 % interval over the scored scenarios (formats whose metrics are
+  // means over scenarios: waymo-sim-agents and a2; the motion mAP is a dataset-level value).
+  std::map<std::string, std::pair<double, double>> intervals;
+  std::vector<std::string> subset_ids;  // the chosen scenario ids (r20p, c500; empty for all)
   double seconds = 0.0;
 };
+
+// Fills result->metrics with the accumulator's aggregate and result->intervals with its bootstrap
+// intervals (1000 replicates, seed `seed`).
+absl::Status SetAggregateMetrics(const metrics::MetricAccumulator& accumulator, uint64_t seed,
+                                 ScoreResult* result);
 
 // `progress(stage, done, total)` is called as work finishes, from any thread, with the stages
 // "index" (truth shards), "constant velocity" (c500 only: scenarios) and "score" (scenarios of

@@ -118,7 +118,12 @@ absl::Status SubmissionArchiveReader::ReadEntryData(const std::string& name, int
         where, ": ", declared_size, " bytes exceed the limit of ", max_entry_bytes_, " bytes"));
   }
   bytes->clear();
-  if (declared_size > 0) bytes->reserve(static_cast<size_t>(declared_size));
+  // The header's size is not trusted for more than a modest first reservation.
+  constexpr uint64_t kMaxInitialReserve = uint64_t{64} << 20;
+  if (declared_size > 0) {
+    bytes->reserve(static_cast<size_t>(
+        std::min<uint64_t>(static_cast<uint64_t>(declared_size), kMaxInitialReserve)));
+  }
   uint64_t total = 0;
   while (true) {
     // One byte past the limit is requested so that an entry of unknown size that is too large is

@@ -39,8 +39,11 @@ struct RealismConfig {
   // Quirk 1: NaN simulated samples (the padded last steps) are kept and land in the last bin.
   // false: they are dropped from the histogram.
   bool nan_samples_in_last_bin = true;
-  // Quirk 4: TTC (and the traffic-light likelihood) are scored for vehicles only.
+  // Quirk 4: TTC is scored for vehicles only. false: every evaluated object.
   bool time_to_collision_vehicles_only = true;
+  // Quirk 6: the traffic-light likelihood is scored for vehicles only (the simulated rate counts
+  // every evaluated object). false: every evaluated object.
+  bool traffic_light_vehicles_only = true;
 };
 
 // "2023", "2024" or "2025"; NotFound naming the known configs otherwise.

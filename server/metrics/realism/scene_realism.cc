@@ -133,7 +133,7 @@ absl::StatusOr<SceneRealism> ScoreSceneRealism(const SimAgentsLog& log,
   realism.traffic_light_violation_likelihood = ScenarioLevelLikelihood(
       config.traffic_light_violation,
       AnyOverMaskedSteps(logged.traffic_light_violation, logged.log_valid, log_shape),
-      sim_traffic_light, config.time_to_collision_vehicles_only ? is_vehicle : every_agent, shape);
+      sim_traffic_light, config.traffic_light_vehicles_only ? is_vehicle : every_agent, shape);
 
   realism.average_displacement_error = displacement.average;
   realism.min_average_displacement_error = displacement.min_average;

@@ -46,10 +46,15 @@ absl::Status CheckRoadEdges(const SimAgentsLog& log) {
       "scenario ", log.scenario_id, ": no road edge with >= 2 points for the Sim Agents log"));
 }
 
-// Mean spacing of the timestamps over the log's steps.
-float MeanStep(const std::vector<double>& timestamps, int num_steps) {
+// The step of the log: the reference's fixed 0.1 s when the timestamps are 10 Hz (WO timestamps
+// carry rounding noise, which the reference ignores), else their mean spacing.
+float LogStep(const std::vector<double>& timestamps, int num_steps) {
+  constexpr double kTenHertz = 0.1;
+  constexpr double kTenHertzTolerance = 1e-3;
   const double span = timestamps[static_cast<size_t>(num_steps - 1)] - timestamps.front();
-  return static_cast<float>(span / static_cast<double>(num_steps - 1));
+  const double mean = span / static_cast<double>(num_steps - 1);
+  if (std::abs(mean - kTenHertz) < kTenHertzTolerance) return static_cast<float>(kTenHertz);
+  return static_cast<float>(mean);
 }
 
 std::vector<SignalState> SignalStatesOfStep(const scene::RawDynamicMapState& state) {
@@ -87,7 +92,7 @@ absl::StatusOr<SimAgentsLog> SimAgentsLogFromRawScene(const scene::RawScene& raw
   log.current_step = current_step;
   log.num_future_steps = num_future_steps;
   const int num_steps = log.num_steps();
-  log.dt = MeanStep(raw.timestamps_seconds, num_steps);
+  log.dt = LogStep(raw.timestamps_seconds, num_steps);
 
   std::set<int> evaluated_tracks;
   if (raw.ego_track_index >= 0) evaluated_tracks.insert(raw.ego_track_index);

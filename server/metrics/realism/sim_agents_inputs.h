@@ -19,7 +19,8 @@ namespace trajbench::metrics {
 // A2 the boundary of the union of the drivable areas. Signal lanes: WO surface-street lanes,
 // signal states sliced / padded (with steps of no signal) to num_steps(); a signal without a stop
 // point keeps (0, 0, 0). An ego or scored track invalid at the current step is not simulated and
-// so not evaluated. dt is the mean timestamp spacing over the log's steps. InvalidArgument when the
+// so not evaluated. dt is the reference's fixed 0.1 s for 10 Hz timestamps (mean spacing within
+// 1 ms of it), else the mean spacing over the log's steps. InvalidArgument when the
 // scene is shorter than current_step + 1 + num_future_steps (naming both) or has no road edge.
 absl::StatusOr<SimAgentsLog> SimAgentsLogFromRawScene(const scene::RawScene& raw, int current_step,
                                                       int num_future_steps);

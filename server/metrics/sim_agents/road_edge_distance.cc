@@ -82,7 +82,9 @@ struct RoadEdgeIndex::Impl {
     auto visit = [&](int index) {
       for (int i = 0; i < n; ++i) {
         const float d = SquaredStretchedDistance(points[i], segments[index]);
-        if (d < nearest[i].distance_squared ||
+        // The first segment visited is taken whatever its distance, so that a query whose
+        // distances overflow to inf or NaN (coordinates near the float range) still has one.
+        if (nearest[i].segment < 0 || d < nearest[i].distance_squared ||
             (d == nearest[i].distance_squared && index < nearest[i].segment)) {
           nearest[i].distance_squared = d;
           nearest[i].segment = index;

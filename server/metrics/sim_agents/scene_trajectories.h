@@ -1,7 +1,7 @@
 // One joint scene over its full time span (history followed by one future) as the per-step
-// feature functions read it: step-major float32 arrays (value of object o at step s at
-// s * num_objects + o, so that the objects of one step are contiguous for the interaction
-// features), one box size per object.
+// feature functions read it: object-major float32 arrays (value of object o at step s at
+// o * num_steps + s, so that one object's track is contiguous for the kinematic features), one
+// box size per object.
 #ifndef TRAJBENCH_SERVER_METRICS_SIM_AGENTS_SCENE_TRAJECTORIES_H_
 #define TRAJBENCH_SERVER_METRICS_SIM_AGENTS_SCENE_TRAJECTORIES_H_
 

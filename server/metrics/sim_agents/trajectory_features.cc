@@ -15,7 +15,7 @@
 #include "server/metrics/sim_agents/traffic_light_violation.h"
 
 // Assembly of the per-step features: each scene (the log, or the logged history followed by one
-// rollout) is laid out step-major once, the features are computed at every future step of the
+// rollout) is laid out object-major once, the features are computed at every future step of the
 // evaluated objects, and the masks come from the logged future validity. Interaction partners are
 // scanned in log order, so an exact tie in the time-to-collision gap picks the lower log index
 // (the reference lists the evaluated objects first; only exact ties can differ).

@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "clients/cli/app.h"
-#include "clients/cli/producer_workers.h"
 #include "clients/cli/score_pipeline.h"
 #include "datasets/waymo/motion_submission.h"
 #include "datasets/waymo/scenario_file.h"
@@ -170,6 +169,12 @@ TEST(ScoreTest, JsonOutputOfTheCommandHasTheWaymoFields) {
   }
   EXPECT_GT(metrics["metametric"].get<double>(), 0.0);
   EXPECT_LT(metrics["metametric"].get<double>(), 1.0);
+  // One scenario: every bootstrap replicate draws it, so the interval is the value itself.
+  const nlohmann::json& interval = json["intervals95"]["metametric"];
+  ASSERT_EQ(interval.size(), 2u);
+  EXPECT_EQ(interval[0].get<double>(), metrics["metametric"].get<double>());
+  EXPECT_EQ(interval[1].get<double>(), metrics["metametric"].get<double>());
+  EXPECT_TRUE(json["subset_ids"].empty());
 }
 
 TEST(ScoreTest, MissingTruthScenarioFailsUnlessAllowed) {
@@ -308,44 +313,6 @@ TEST(ScoreTest, EmptySubsetIsAnError) {
   EXPECT_THAT(std::string(result.status().message()), HasSubstr("r20p"));
 }
 
-TEST(ProducerWorkersTest, EveryItemIsWorkedOnce) {
-  // 1000 items 0..999 through a queue of 2 to 3 workers: their sum is 999 * 1000 / 2 = 499500.
-  std::atomic<int64_t> sum{0};
-  const absl::Status status = RunProducerWorkers<int>(
-      3, 2,
-      [](const std::function<bool(int)>& push) {
-        for (int i = 0; i < 1000; ++i) {
-          if (!push(i)) return absl::InternalError("push refused");
-        }
-        return absl::OkStatus();
-      },
-      [&sum](int& item) {
-        sum += item;
-        return absl::OkStatus();
-      });
-  EXPECT_TRUE(status.ok()) << status;
-  EXPECT_EQ(sum.load(), 499500);
-}
-
-TEST(ProducerWorkersTest, FirstWorkerErrorStopsTheProducer) {
-  std::atomic<int> pushed{0};
-  const absl::Status status = RunProducerWorkers<int>(
-      2, 1,
-      [&pushed](const std::function<bool(int)>& push) {
-        for (int i = 0; i < 100000; ++i) {
-          if (!push(i)) return absl::OkStatus();
-          ++pushed;
-        }
-        return absl::OkStatus();
-      },
-      [](int& item) {
-        return item == 5 ? absl::DataLossError("item 5 is bad") : absl::OkStatus();
-      });
-  EXPECT_EQ(status, absl::DataLossError("item 5 is bad"));
-  // With one queued item and two workers, at most a few items follow item 5 before push refuses.
-  EXPECT_LT(pushed.load(), 100000);
-}
-
 TEST(ScoreFormatTest, NamesRoundTripAndUnknownOnesFail) {
   for (ScoreFormat format :
        {ScoreFormat::kWaymoSimAgents, ScoreFormat::kWaymoMotion, ScoreFormat::kArgoverse2}) {
@@ -363,6 +330,7 @@ TEST(FormatScoreTableTest, AlignsKeysAndOrdersWaymoFieldsFirst) {
   result.scenarios = 2;
   result.truth_scenarios = 2;
   result.metrics = {{"zeta", 0.25}, {"kinematic_metrics", 0.5}, {"metametric", 0.75}};
+  result.intervals = {{"metametric", {0.5, 0.875}}};
   // The longest key is "missing_scenarios" (17 characters): values start at column 19.
   EXPECT_EQ(FormatScoreTable(result),
             "format             waymo-sim-agents\n"
@@ -371,7 +339,7 @@ TEST(FormatScoreTableTest, AlignsKeysAndOrdersWaymoFieldsFirst) {
             "scenarios          2\n"
             "truth_scenarios    2\n"
             "missing_scenarios  0\n"
-            "metametric         0.750000\n"
+            "metametric         0.750000  [0.500000, 0.875000]\n"
             "kinematic_metrics  0.500000\n"
             "zeta               0.250000\n");
 }

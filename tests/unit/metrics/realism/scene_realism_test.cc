@@ -181,14 +181,13 @@ void ExpectLikelihoodsInUnitInterval(const SceneRealism& realism) {
 }
 
 // waymo.md 6: 50 simulated objects (the tracks valid at step 10); evaluated: the SDC and the
-// 3 tracks to predict.
+// 3 tracks to predict (the upstream metrics test: "4 objects to evaluate").
 TEST_F(RealSubmissionTest, LogHasTheSimulatedAndEvaluatedObjects) {
   EXPECT_EQ(log_.scenario_id, "637f20cafde22ff8");
   EXPECT_EQ(log_.num_objects(), 50);
   int evaluated = 0;
   for (const SimAgentsObject& object : log_.objects) evaluated += object.evaluated ? 1 : 0;
-  EXPECT_GE(evaluated, 1);
-  EXPECT_LE(evaluated, 4);
+  EXPECT_EQ(evaluated, 4);
   EXPECT_EQ(rollouts_.num_rollouts, 32);
 }
 

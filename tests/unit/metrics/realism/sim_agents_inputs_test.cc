@@ -74,7 +74,8 @@ TEST(SimAgentsLogFromRawSceneTest, WoObjectsEvaluationBoxesAndMap) {
   ASSERT_TRUE(log.ok()) << log.status();
   EXPECT_EQ(log->scenario_id, "wo-small");
   EXPECT_EQ(log->num_steps(), 4);
-  EXPECT_NEAR(log->dt, 0.1f, 1e-7f);
+  // 10 Hz timestamps: the reference's fixed step of 0.1 s.
+  EXPECT_EQ(log->dt, 0.1f);
   ASSERT_EQ(log->num_objects(), 2);  // track 20 is invalid at the current step
   EXPECT_EQ(log->objects[0].id, 10);
   EXPECT_EQ(log->objects[1].id, 30);

@@ -174,5 +174,15 @@ TEST(RoadEdgeDistanceTest, NonFiniteQueryIsNan) {
   EXPECT_TRUE(std::isnan(index.SignedDistance({NAN, 0, 0})));
 }
 
+// A finite query so far away that every squared distance overflows to inf still gets a segment
+// (no read before the segment array) and a value that is not a finite distance.
+TEST(RoadEdgeDistanceTest, QueryBeyondTheFloatRangeOfSquaresIsDefined) {
+  const RoadEdgeIndex index = MakeIndex({Line({{0, 0}, {0, 2}}), Line({{5, 0}, {5, 2}})});
+  const float value = index.SignedDistance({1e20f, 1e20f, 0});
+  EXPECT_FALSE(std::isfinite(value) && std::abs(value) < 1e19f) << value;
+  const float box = index.BoxSignedDistance(1e20f, -1e20f, 0, 0.3f, 4, 2, 1.5f);
+  EXPECT_FALSE(std::isfinite(box) && std::abs(box) < 1e19f) << box;
+}
+
 }  // namespace
 }  // namespace trajbench::metrics
