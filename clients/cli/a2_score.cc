@@ -10,7 +10,6 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_join.h"
 #include "clients/cli/a2_forecast_prediction.h"
 #include "clients/cli/producer_workers.h"
 #include "clients/cli/raw_sources.h"
@@ -21,13 +20,11 @@
 #include "server/metrics/marginal/joint_metrics.h"
 #include "server/metrics/marginal/marginal_metrics.h"
 #include "server/metrics/stats/metric_accumulator.h"
-#include "server/metrics/stats/scene_subsets.h"
 
 namespace trajbench::cli {
 namespace {
 
 constexpr int kA2FutureSteps = 60;
-constexpr size_t kMissingIdsShown = 5;
 
 struct ForecastItem {
   argoverse2::A2ScenarioForecast forecast;
@@ -52,25 +49,6 @@ absl::StatusOr<std::map<std::string, std::string>> TruthDirectories(
   }
   if (dirs.empty()) return absl::NotFoundError("no A2 scenario directory among the truth paths");
   return dirs;
-}
-
-absl::StatusOr<std::set<std::string>> ChooseSubset(const ScoreOptions& options,
-                                                   const std::map<std::string, std::string>& dirs) {
-  std::vector<std::string> ids;
-  for (const auto& [id, dir] : dirs) ids.push_back(id);
-  switch (options.subset) {
-    case ScoreSubset::kAll:
-      return std::set<std::string>(ids.begin(), ids.end());
-    case ScoreSubset::kR20P: {
-      TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<std::string> chosen,
-                                 metrics::SelectR20P(std::move(ids), options.subset_seed));
-      return std::set<std::string>(chosen.begin(), chosen.end());
-    }
-    case ScoreSubset::kC500:
-      break;
-  }
-  return absl::InvalidArgumentError(
-      "subset c500 is chosen by Sim Agents realism and applies to waymo-sim-agents only");
 }
 
 // The metrics of one forecast against the scenario in `dir`; nullopt when the protocol drops the
@@ -115,7 +93,10 @@ absl::StatusOr<std::optional<metrics::SceneMetrics>> ScoreForecast(
 absl::Status ScoreA2Submissions(const ScoreOptions& options, const ScoreProgress& progress,
                                 ScoreResult* result) {
   TRAJBENCH_ASSIGN_OR_RETURN(const auto dirs, TruthDirectories(options.truth_paths));
-  TRAJBENCH_ASSIGN_OR_RETURN(const std::set<std::string> subset, ChooseSubset(options, dirs));
+  std::vector<std::string> ids;
+  for (const auto& [id, dir] : dirs) ids.push_back(id);
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::set<std::string> subset,
+                             SelectIdSubset(options.subset, std::move(ids), options.subset_seed));
   if (subset.empty()) {
     return absl::FailedPreconditionError(absl::StrCat("the subset ",
                                                       ScoreSubsetName(options.subset), " of the ",
@@ -182,18 +163,8 @@ absl::Status ScoreA2Submissions(const ScoreOptions& options, const ScoreProgress
   TRAJBENCH_RETURN_IF_ERROR(RunProducerWorkers<ForecastItem>(
       options.threads, static_cast<size_t>(2 * std::max(options.threads, 1)), produce, work));
 
-  std::vector<std::string> examples;
-  for (const std::string& id : subset) {
-    if (seen.count(id) > 0) continue;
-    ++result->missing_scenarios;
-    if (examples.size() < kMissingIdsShown) examples.push_back(absl::StrCat("'", id, "'"));
-  }
-  if (result->missing_scenarios > 0 && !options.allow_missing) {
-    return absl::FailedPreconditionError(
-        absl::StrCat(result->missing_scenarios, " of ", subset.size(),
-                     " truth scenarios have no forecast in the submission (first: ",
-                     absl::StrJoin(examples, ", "), "); --allow-missing scores the others"));
-  }
+  const absl::Status missing = MissingScenariosError(subset, seen, &result->missing_scenarios);
+  if (!missing.ok() && !options.allow_missing) return missing;
   result->scenarios = done.load() - result->dropped_scenarios;
   if (result->scenarios == 0) {
     return absl::FailedPreconditionError("no scenario of the submission was scored");

@@ -111,40 +111,13 @@ absl::StatusOr<std::set<std::string>> SelectSubset(const ScoreOptions& options,
   std::vector<std::string> ids;
   ids.reserve(index.locations().size());
   for (const auto& [scenario_id, location] : index.locations()) ids.push_back(scenario_id);
-  switch (options.subset) {
-    case ScoreSubset::kAll:
-      return std::set<std::string>(ids.begin(), ids.end());
-    case ScoreSubset::kR20P: {
-      TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<std::string> chosen,
-                                 metrics::SelectR20P(std::move(ids), options.subset_seed));
-      return std::set<std::string>(chosen.begin(), chosen.end());
-    }
-    case ScoreSubset::kC500: {
-      TRAJBENCH_ASSIGN_OR_RETURN(
-          const auto scores, ConstantVelocityMetaMetrics(index, config, options.threads, progress));
-      TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<std::string> chosen,
-                                 metrics::SelectC500(scores));
-      return std::set<std::string>(chosen.begin(), chosen.end());
-    }
+  if (options.subset != ScoreSubset::kC500) {
+    return SelectIdSubset(options.subset, std::move(ids), options.subset_seed);
   }
-  return absl::InvalidArgumentError("unknown subset");
-}
-
-absl::Status MissingScenariosError(const std::set<std::string>& subset,
-                                   const std::map<std::string, std::string>& seen,
-                                   int64_t* missing) {
-  std::vector<std::string> examples;
-  *missing = 0;
-  for (const std::string& scenario_id : subset) {
-    if (seen.count(scenario_id) > 0) continue;
-    ++*missing;
-    if (examples.size() < kMissingIdsShown) examples.push_back(absl::StrCat("'", scenario_id, "'"));
-  }
-  if (*missing == 0) return absl::OkStatus();
-  return absl::FailedPreconditionError(absl::StrCat(
-      *missing, " of ", subset.size(),
-      " truth scenarios have no entry in the submission (first: ", absl::StrJoin(examples, ", "),
-      "); the challenge requires every scenario (--allow-missing scores the others)"));
+  TRAJBENCH_ASSIGN_OR_RETURN(const auto scores,
+                             ConstantVelocityMetaMetrics(index, config, options.threads, progress));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<std::string> chosen, metrics::SelectC500(scores));
+  return std::set<std::string>(chosen.begin(), chosen.end());
 }
 
 // The truth index and the chosen subset of its scenarios.
@@ -316,6 +289,41 @@ absl::Status ScoreWaymoMotion(const ScoreOptions& options, const Truth& truth,
 }
 
 }  // namespace
+
+absl::StatusOr<std::set<std::string>> SelectIdSubset(ScoreSubset subset,
+                                                     std::vector<std::string> ids, uint64_t seed) {
+  switch (subset) {
+    case ScoreSubset::kAll:
+      return std::set<std::string>(ids.begin(), ids.end());
+    case ScoreSubset::kR20P: {
+      TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<std::string> chosen,
+                                 metrics::SelectR20P(std::move(ids), seed));
+      return std::set<std::string>(chosen.begin(), chosen.end());
+    }
+    case ScoreSubset::kC500:
+      break;
+  }
+  return absl::InvalidArgumentError(
+      "subset c500 is chosen by the Sim Agents realism of constant-velocity rollouts: "
+      "waymo-sim-agents only");
+}
+
+absl::Status MissingScenariosError(const std::set<std::string>& subset,
+                                   const std::map<std::string, std::string>& seen,
+                                   int64_t* missing) {
+  std::vector<std::string> examples;
+  *missing = 0;
+  for (const std::string& scenario_id : subset) {
+    if (seen.count(scenario_id) > 0) continue;
+    ++*missing;
+    if (examples.size() < kMissingIdsShown) examples.push_back(absl::StrCat("'", scenario_id, "'"));
+  }
+  if (*missing == 0) return absl::OkStatus();
+  return absl::FailedPreconditionError(absl::StrCat(
+      *missing, " of ", subset.size(),
+      " truth scenarios have no entry in the submission (first: ", absl::StrJoin(examples, ", "),
+      "); the challenge requires every scenario (--allow-missing scores the others)"));
+}
 
 absl::Status SetAggregateMetrics(const metrics::MetricAccumulator& accumulator, uint64_t seed,
                                  ScoreResult* result) {

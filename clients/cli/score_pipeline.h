@@ -34,6 +34,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -82,6 +83,17 @@ struct ScoreResult {
   std::vector<std::string> subset_ids;  // the chosen scenario ids (r20p, c500; empty for all)
   double seconds = 0.0;
 };
+
+// The scenarios of subset `all` (every id) or `r20p` (SelectR20P with `seed`) of `ids`;
+// InvalidArgument for c500, which needs the constant-velocity scores.
+absl::StatusOr<std::set<std::string>> SelectIdSubset(ScoreSubset subset,
+                                                     std::vector<std::string> ids, uint64_t seed);
+
+// Counts the scenarios of `subset` absent from `seen` (scenario id -> the file it came from) into
+// `*missing`; FailedPrecondition with the count and the first ids when there is one.
+absl::Status MissingScenariosError(const std::set<std::string>& subset,
+                                   const std::map<std::string, std::string>& seen,
+                                   int64_t* missing);
 
 // Fills result->metrics with the accumulator's aggregate and result->intervals with its bootstrap
 // intervals (1000 replicates, seed `seed`).

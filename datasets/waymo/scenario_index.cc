@@ -2,19 +2,13 @@
 
 #include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/wire_format_lite.h>
-#include <sys/stat.h>
 
-#include <cerrno>
 #include <climits>
-#include <cstdio>
-#include <memory>
 #include <string_view>
 
 #include "absl/strings/str_cat.h"
 #include "datasets/scene/status_macros.h"
-#include "datasets/waymo/crc32c.h"
 #include "datasets/waymo/scenario_conversion.h"
-#include "datasets/waymo/tfrecord_format.h"
 #include "datasets/waymo/tfrecord_reader.h"
 #include "waymo/scenario.pb.h"
 
@@ -25,10 +19,6 @@ using google::protobuf::internal::WireFormatLite;
 
 // Field number of Scenario.scenario_id (reference/waymo.md section 2).
 constexpr int kScenarioIdField = 5;
-
-struct FileCloser {
-  void operator()(std::FILE* file) const { std::fclose(file); }
-};
 
 std::string Where(const std::string& path, uint64_t offset) {
   return absl::StrCat(path, ": record at offset ", offset);
@@ -53,66 +43,16 @@ bool ScanScenarioId(const std::string& record, std::string* scenario_id) {
   }
 }
 
-absl::Status ReadExactly(std::FILE* file, char* destination, uint64_t size, const std::string& path,
-                         uint64_t offset) {
-  if (std::fread(destination, 1, size, file) != size) {
-    const int error = std::ferror(file) ? errno : 0;
-    const std::string message =
-        absl::StrCat(path, ": reading ", size, " bytes at offset ", offset, " failed");
-    return error != 0 ? absl::ErrnoToStatus(error, message)
-                      : absl::DataLossError(absl::StrCat(message, " (file shrank while open)"));
-  }
-  return absl::OkStatus();
-}
-
-uint32_t LoadCrc(const unsigned char* bytes) {
-  return static_cast<uint32_t>(LoadLittleEndian<kTfRecordCrcBytes>(bytes));
-}
-
 }  // namespace
 
 absl::StatusOr<std::string> ReadTfRecordAt(const std::string& path, uint64_t offset) {
-  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
-  if (file == nullptr) {
-    return absl::ErrnoToStatus(errno, absl::StrCat(path, ": cannot open TFRecord file"));
-  }
-  struct stat info;
-  if (fstat(fileno(file.get()), &info) != 0) {
-    return absl::ErrnoToStatus(errno, absl::StrCat(path, ": cannot stat TFRecord file"));
-  }
-  const uint64_t file_size = static_cast<uint64_t>(info.st_size);
-  const std::string where = Where(path, offset);
-  if (offset > file_size || file_size - offset < kTfRecordOverheadBytes) {
-    return absl::DataLossError(absl::StrCat(where,
-                                            ": no complete record fits before the end of "
-                                            "the file (",
-                                            file_size, " bytes)"));
-  }
-  if (std::fseek(file.get(), static_cast<long>(offset), SEEK_SET) != 0) {
-    return absl::ErrnoToStatus(errno, absl::StrCat(where, ": cannot seek"));
-  }
-  unsigned char header[kTfRecordHeaderBytes];
-  TRAJBENCH_RETURN_IF_ERROR(
-      ReadExactly(file.get(), reinterpret_cast<char*>(header), kTfRecordHeaderBytes, path, offset));
-  const std::string_view length_bytes(reinterpret_cast<const char*>(header), kTfRecordLengthBytes);
-  if (LoadCrc(header + kTfRecordLengthBytes) != MaskTfRecordCrc(Crc32c(length_bytes))) {
+  TRAJBENCH_ASSIGN_OR_RETURN(TfRecordReader reader, TfRecordReader::Open(path));
+  TRAJBENCH_RETURN_IF_ERROR(reader.Seek(offset));
+  std::string record;
+  TRAJBENCH_ASSIGN_OR_RETURN(const bool found, reader.Next(&record));
+  if (!found) {
     return absl::DataLossError(
-        absl::StrCat(where, ": length CRC mismatch at offset ", offset + kTfRecordLengthBytes));
-  }
-  const uint64_t length = LoadLittleEndian<kTfRecordLengthBytes>(header);
-  if (length > file_size - offset - kTfRecordOverheadBytes) {
-    return absl::DataLossError(absl::StrCat(
-        where, ": length ", length, " runs past the end of the file (", file_size, " bytes)"));
-  }
-  std::string record(static_cast<size_t>(length), '\0');
-  const uint64_t data_offset = offset + kTfRecordHeaderBytes;
-  TRAJBENCH_RETURN_IF_ERROR(ReadExactly(file.get(), record.data(), length, path, data_offset));
-  unsigned char footer[kTfRecordCrcBytes];
-  TRAJBENCH_RETURN_IF_ERROR(ReadExactly(file.get(), reinterpret_cast<char*>(footer),
-                                        kTfRecordCrcBytes, path, data_offset + length));
-  if (LoadCrc(footer) != MaskTfRecordCrc(Crc32c(record))) {
-    return absl::DataLossError(
-        absl::StrCat(where, ": data CRC mismatch at offset ", data_offset + length));
+        absl::StrCat(Where(path, offset), ": no record there (the file ends at that offset)"));
   }
   return record;
 }

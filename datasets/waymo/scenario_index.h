@@ -12,10 +12,10 @@
 // record found there holds another scenario (the shard changed since the index was built).
 // A built index is immutable: Find() and Read() are safe to call from several threads.
 //
-// ReadTfRecordAt reads the record whose header starts at `offset` of the TFRecord file `path`,
-// with the checks of TfRecordReader (both CRCs, lengths against the file size before any
-// allocation); errors are DataLoss naming the file and the offset (I/O errors carry their errno
-// code).
+// ReadTfRecordAt reads the record whose header starts at `offset` of the TFRecord file `path`
+// (TfRecordReader::Seek, then Next, with all its checks: both CRCs, lengths against the file size
+// before any allocation); errors name the file and the offset: DataLoss for a bad or missing
+// record, OutOfRange for an offset beyond the end (I/O errors carry their errno code).
 #ifndef TRAJBENCH_DATASETS_WAYMO_SCENARIO_INDEX_H_
 #define TRAJBENCH_DATASETS_WAYMO_SCENARIO_INDEX_H_
 

@@ -38,6 +38,19 @@ absl::StatusOr<bool> TfRecordReader::Next(std::string* record) {
   return result;
 }
 
+absl::Status TfRecordReader::Seek(uint64_t offset) {
+  if (offset > file_size_) {
+    return absl::OutOfRangeError(absl::StrCat(
+        path_, ": offset ", offset, " is beyond the end of the file (", file_size_, " bytes)"));
+  }
+  if (fseeko(file_.get(), static_cast<off_t>(offset), SEEK_SET) != 0) {
+    return absl::ErrnoToStatus(errno, absl::StrCat(path_, ": cannot seek to offset ", offset));
+  }
+  position_ = offset;
+  error_ = absl::OkStatus();
+  return absl::OkStatus();
+}
+
 absl::Status TfRecordReader::ReadExactly(char* destination, uint64_t size, uint64_t offset) {
   if (std::fread(destination, 1, size, file_.get()) != size) {
     const int error = std::ferror(file_.get()) ? errno : 0;

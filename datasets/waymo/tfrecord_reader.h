@@ -34,6 +34,11 @@ class TfRecordReader {
   // Reads the next record into `*record` (true), or reports a clean end of file (false).
   absl::StatusOr<bool> Next(std::string* record);
 
+  // Moves to `offset`, which should be the header of a record (a record_offset() of an earlier
+  // read): the next Next() reads the record there and checks it as usual. Clears an earlier
+  // error. OutOfRange when `offset` is beyond the end of the file.
+  absl::Status Seek(uint64_t offset);
+
   const std::string& path() const { return path_; }
   uint64_t file_size() const { return file_size_; }
   // Offset of the header of the record last read or attempted by Next() (0 before the first).

@@ -40,6 +40,22 @@ bool HasRoadEdge(const std::vector<Polyline3f>& road_edges) {
   return false;
 }
 
+// Rollouts of the log's objects and future steps, every value 0.
+SimAgentsRollouts SizedRollouts(int num_rollouts, const SimAgentsLog& log) {
+  SimAgentsRollouts rollouts;
+  rollouts.num_rollouts = num_rollouts;
+  rollouts.num_objects = log.num_objects();
+  rollouts.num_future_steps = log.num_future_steps;
+  const size_t values = static_cast<size_t>(num_rollouts) *
+                        static_cast<size_t>(rollouts.num_objects) *
+                        static_cast<size_t>(rollouts.num_future_steps);
+  rollouts.x.assign(values, 0.0f);
+  rollouts.y.assign(values, 0.0f);
+  rollouts.z.assign(values, 0.0f);
+  rollouts.heading.assign(values, 0.0f);
+  return rollouts;
+}
+
 absl::Status CheckRoadEdges(const SimAgentsLog& log) {
   if (HasRoadEdge(log.road_edges)) return absl::OkStatus();
   return absl::InvalidArgumentError(absl::StrCat(
@@ -243,17 +259,7 @@ absl::StatusOr<SimAgentsRollouts> RolloutsFromSubmission(
   for (int o = 0; o < log.num_objects(); ++o) {
     object_of_id[log.objects[static_cast<size_t>(o)].id] = o;
   }
-  SimAgentsRollouts rollouts;
-  rollouts.num_rollouts = static_cast<int>(submission.joint_scenes.size());
-  rollouts.num_objects = log.num_objects();
-  rollouts.num_future_steps = log.num_future_steps;
-  const size_t values = static_cast<size_t>(rollouts.num_rollouts) *
-                        static_cast<size_t>(rollouts.num_objects) *
-                        static_cast<size_t>(rollouts.num_future_steps);
-  rollouts.x.resize(values);
-  rollouts.y.resize(values);
-  rollouts.z.resize(values);
-  rollouts.heading.resize(values);
+  SimAgentsRollouts rollouts = SizedRollouts(static_cast<int>(submission.joint_scenes.size()), log);
   const size_t steps = static_cast<size_t>(log.num_future_steps);
   for (size_t r = 0; r < submission.joint_scenes.size(); ++r) {
     std::vector<uint8_t> seen(static_cast<size_t>(log.num_objects()), 0);
@@ -315,17 +321,7 @@ absl::StatusOr<SimAgentsRollouts> RolloutsFromPrediction(const scene::SceneInput
     slot_of_id[input.agents[static_cast<size_t>(prediction.agents[slot])].id] =
         static_cast<int>(slot);
   }
-  SimAgentsRollouts rollouts;
-  rollouts.num_rollouts = prediction.num_modes;
-  rollouts.num_objects = log.num_objects();
-  rollouts.num_future_steps = log.num_future_steps;
-  const size_t values = static_cast<size_t>(rollouts.num_rollouts) *
-                        static_cast<size_t>(rollouts.num_objects) *
-                        static_cast<size_t>(rollouts.num_future_steps);
-  rollouts.x.resize(values);
-  rollouts.y.resize(values);
-  rollouts.z.assign(values, 0.0f);
-  rollouts.heading.resize(values);
+  SimAgentsRollouts rollouts = SizedRollouts(prediction.num_modes, log);
   for (int o = 0; o < log.num_objects(); ++o) {
     const int64_t id = log.objects[static_cast<size_t>(o)].id;
     const auto found = slot_of_id.find(id);

@@ -71,6 +71,36 @@ TEST(TfRecordReaderTest, RoundTripsRecordsWithTheirOffsets) {
   EXPECT_EQ(*all, records);
 }
 
+TEST(TfRecordReaderTest, SeekReadsTheRecordAtAnOffsetAndClearsAnError) {
+  const std::string path = TempPath("tfrecord_reader_test_seek.tfrecord");
+  {
+    absl::StatusOr<TfRecordWriter> writer = TfRecordWriter::Create(path);
+    ASSERT_TRUE(writer.ok()) << writer.status();
+    for (const char* record : {"first", "second", "third"}) ASSERT_TRUE(writer->Write(record).ok());
+    ASSERT_TRUE(writer->Close().ok());
+  }
+  // Records of 5, 6 and 5 bytes take 21, 22 and 21 bytes: "third" starts at 43, the file is 64.
+  absl::StatusOr<TfRecordReader> reader = TfRecordReader::Open(path);
+  ASSERT_TRUE(reader.ok()) << reader.status();
+  std::string record;
+  ASSERT_TRUE(reader->Seek(43).ok());
+  ASSERT_TRUE(*reader->Next(&record));
+  EXPECT_EQ(record, "third");
+  EXPECT_EQ(reader->record_offset(), 43u);
+  // Inside a record the framing check fails; a seek back to a header recovers.
+  ASSERT_TRUE(reader->Seek(3).ok());
+  EXPECT_EQ(reader->Next(&record).status().code(), absl::StatusCode::kDataLoss);
+  ASSERT_TRUE(reader->Seek(21).ok());
+  ASSERT_TRUE(*reader->Next(&record));
+  EXPECT_EQ(record, "second");
+  // At the end: a clean end of file; beyond it: OutOfRange naming the offset.
+  ASSERT_TRUE(reader->Seek(64).ok());
+  EXPECT_FALSE(*reader->Next(&record));
+  const absl::Status beyond = reader->Seek(65);
+  EXPECT_EQ(beyond.code(), absl::StatusCode::kOutOfRange);
+  EXPECT_THAT(std::string(beyond.message()), HasSubstr("offset 65"));
+}
+
 TEST(TfRecordReaderTest, EmptyFileHasNoRecords) {
   const std::string path = TempPath("tfrecord_reader_test_empty.tfrecord");
   WriteFileBytes(path, "");
