@@ -6,7 +6,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
-#include "server/metrics/sim_agents/segment_grid.h"
+#include "server/metrics/sim_agents/box_tree.h"
 
 namespace trajbench::metrics {
 namespace {
@@ -15,11 +15,8 @@ namespace {
 constexpr float kZStretch = 3.0f;
 // A polyline whose first and last points are closer than this (squared, m^2) is a closed loop.
 constexpr float kCyclicToleranceSquared = 1.0f;
-// Slack on the grid's stopping bound (metres) against float rounding.
-constexpr double kGridSlack = 1e-3;
-// The grid has at most 256 cells per axis, so a walk of this many rings always ends by covering
-// it: no query falls back to a scan of every segment.
-constexpr int kMaxGridRings = 512;
+// Slack on the search's pruning bound (metres) against float rounding.
+constexpr float kSearchSlack = 1e-3f;
 
 float Sign(float value) {
   if (value > 0.0f) return 1.0f;
@@ -47,7 +44,7 @@ struct Segment {
 
 struct RoadEdgeIndex::Impl {
   std::vector<Segment> segments;  // in polyline order, then along each polyline
-  SegmentGrid grid;
+  BoxTree tree;
 
   // The nearest segment by stretched 3D distance (ties: lowest index).
   struct Nearest {
@@ -74,8 +71,8 @@ struct RoadEdgeIndex::Impl {
   }
 
   // The nearest segment of each of n points lying within `radius` of (centre_x, centre_y): one
-  // grid walk around the centre serves all of them (an unvisited cell is at least the centre's
-  // bound minus the radius away from every point).
+  // tree search around the centre serves all of them (a subtree whose box is farther than the
+  // worst point's best plus the radius from the centre holds no nearer segment for any point).
   template <int n>
   void FindNearest(const Eigen::Vector3f (&points)[n], float centre_x, float centre_y, float radius,
                    Nearest (&nearest)[n]) const {
@@ -96,7 +93,7 @@ struct RoadEdgeIndex::Impl {
       for (int i = 0; i < n; ++i) worst = std::max(worst, nearest[i].distance_squared);
       return std::sqrt(worst);
     };
-    grid.VisitNear(centre_x, centre_y, kGridSlack + radius, kMaxGridRings, visit, farthest_best);
+    tree.VisitNear(centre_x, centre_y, kSearchSlack + radius, visit, farthest_best);
   }
 
   // The signed 2D distance to the chosen segment, with the reference's arithmetic.
@@ -142,7 +139,6 @@ absl::StatusOr<RoadEdgeIndex> RoadEdgeIndex::Create(const std::vector<Polyline3f
   }
   auto impl = std::make_unique<Impl>();
   std::vector<ItemBox> boxes;
-  double total_length = 0.0;
   for (size_t p = 0; p < road_edges.size(); ++p) {
     const Polyline3f& polyline = road_edges[p];
     if (polyline.size() < 2) continue;
@@ -172,12 +168,9 @@ absl::StatusOr<RoadEdgeIndex> RoadEdgeIndex::Create(const std::vector<Polyline3f
       boxes.push_back(
           ItemBox{std::min(segment.start.x(), end.x()), std::min(segment.start.y(), end.y()),
                   std::max(segment.start.x(), end.x()), std::max(segment.start.y(), end.y())});
-      total_length += segment.start_to_end.head<2>().norm();
     }
   }
-  // Cells about one segment long keep the candidates per query near ten.
-  const double mean_length = total_length / static_cast<double>(impl->segments.size());
-  impl->grid = SegmentGrid(boxes, std::max(1.0, mean_length));
+  impl->tree = BoxTree(boxes);
   return RoadEdgeIndex(std::move(impl));
 }
 

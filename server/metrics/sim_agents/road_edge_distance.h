@@ -1,6 +1,7 @@
 // Signed distance from box corners to the road edges, the Sim Agents map feature
-// (reference/waymo.md section 4), with a uniform grid over the segments so that a query touches
-// only nearby segments. Negative on the road (left of a polyline), positive off it.
+// (reference/waymo.md section 4), with a bounding-volume tree over the segments (box_tree.h) so
+// that a query touches only the segments that can be nearest. Negative on the road (left of a
+// polyline), positive off it.
 #ifndef TRAJBENCH_SERVER_METRICS_SIM_AGENTS_ROAD_EDGE_DISTANCE_H_
 #define TRAJBENCH_SERVER_METRICS_SIM_AGENTS_ROAD_EDGE_DISTANCE_H_
 

@@ -109,9 +109,10 @@ TEST(RoadEdgeDistanceTest, NoUsablePolylineIsAnError) {
   EXPECT_FALSE(RoadEdgeIndex::Create({Line({{1, 1}})}).ok());
 }
 
-// The grid must find the exact nearest segment: on random flat polylines the magnitude equals a
-// brute-force minimum of the point-to-segment distances, also for points far outside the map.
-TEST(RoadEdgeDistanceTest, GridMatchesBruteForceDistance) {
+// The tree search must find the exact nearest segment: on random flat polylines the magnitude
+// equals a brute-force minimum of the point-to-segment distances, also for points far outside the
+// map.
+TEST(RoadEdgeDistanceTest, TreeSearchMatchesBruteForceDistance) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> coordinate(-200.0f, 200.0f), step(-15.0f, 15.0f);
   std::vector<Polyline3f> edges;
@@ -139,7 +140,7 @@ TEST(RoadEdgeDistanceTest, GridMatchesBruteForceDistance) {
   }
 }
 
-// A box query walks the grid once for its four corners; it must equal the worst of the four
+// A box query searches the tree once for its four corners; it must equal the worst of the four
 // single-point queries (corners (+-2, +-1) rotated by the heading, at the bottom z - 0.75).
 TEST(RoadEdgeDistanceTest, BoxQueryEqualsItsCornerQueries) {
   std::mt19937 rng(11);
