@@ -3,7 +3,9 @@
 // (history steps 0..49, 60 future steps).
 //
 // The truth directories (raw_sources.h) are known by name (an A2 scenario directory is named by
-// its scenario id; the id read from the file must agree). The subset is all or r20p (SelectR20P of
+// its scenario id; the id read from the file must agree). The truth may instead be scene caches
+// (cache_truth.h): their homogenized scenes are scored as they are, and the forecasts have the
+// caches' horizon. The subset is all or r20p (SelectR20P of
 // the truth ids with subset_seed); c500 is defined by Sim Agents realism and refused here.
 // Submission files are read one at a time; each scenario forecast is scored by `threads` workers
 // through a bounded queue: the truth is read and homogenized (marginal task for a forecast of one

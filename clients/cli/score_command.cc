@@ -181,8 +181,9 @@ void AddScoreCommand(CLI::App& app, int& exit_code) {
   CLI::App* command =
       app.add_subcommand("score", "Score an official challenge submission against ground truth");
   command
-      ->add_option("--truth", request->truth,
-                   "WO scenario shards, A2 scenario directories, or directories of them")
+      ->add_option(
+          "--truth", request->truth,
+          "WO scenario shards, A2 scenario directories, directories of them, or scene caches")
       ->required()
       ->expected(1, -1);
   command

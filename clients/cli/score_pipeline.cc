@@ -6,12 +6,14 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "clients/cli/a2_score.h"
+#include "clients/cli/cache_truth.h"
 #include "clients/cli/producer_workers.h"
 #include "clients/cli/raw_sources.h"
 #include "clients/cli/submission_shard_stream.h"
@@ -64,23 +66,37 @@ class StageCounter {
   std::atomic<int64_t> done_{0};
 };
 
-absl::StatusOr<metrics::SimAgentsLog> NativeLog(const waymo::ScenarioIndex& index,
-                                                const std::string& scenario_id) {
-  TRAJBENCH_ASSIGN_OR_RETURN(const scene::RawScene raw, index.Read(scenario_id));
+// The truth: WO scenario shards (native protocol) or scene caches (homogenized protocol), the ids
+// of its scenarios and the chosen subset of them.
+struct Truth {
+  std::optional<waymo::ScenarioIndex> index;
+  std::optional<CacheTruth> cache;
+  std::set<std::string> ids;
+  std::set<std::string> subset;
+};
+
+// The Sim Agents log of one truth scenario: native (current step 10, 80 steps) from a shard, or
+// the homogenized scene of a cache.
+absl::StatusOr<metrics::SimAgentsLog> TruthLog(const Truth& truth, const std::string& scenario_id) {
+  if (truth.cache) {
+    TRAJBENCH_ASSIGN_OR_RETURN(const scene::Scene scene, truth.cache->Read(scenario_id));
+    return metrics::SimAgentsLogFromScene(scene);
+  }
+  TRAJBENCH_ASSIGN_OR_RETURN(const scene::RawScene raw, truth.index->Read(scenario_id));
   return metrics::SimAgentsLogFromRawScene(raw, kWoCurrentStep, kWoFutureSteps);
 }
 
 // The meta metric of constant-velocity rollouts for every truth scenario (finite ones only).
 absl::StatusOr<std::map<std::string, double>> ConstantVelocityMetaMetrics(
-    const waymo::ScenarioIndex& index, const metrics::RealismConfig& config, int threads,
+    const Truth& truth, const metrics::RealismConfig& config, int threads,
     const ScoreProgress& progress) {
   std::map<std::string, double> scores;
   std::mutex mutex;
-  StageCounter counter(progress, "constant velocity", index.size());
+  StageCounter counter(progress, "constant velocity", static_cast<int64_t>(truth.ids.size()));
   const absl::Status status = RunProducerWorkers<std::string>(
       threads, QueueCapacity(threads),
-      [&index](const std::function<bool(std::string)>& push) {
-        for (const auto& [scenario_id, location] : index.locations()) {
+      [&truth](const std::function<bool(std::string)>& push) {
+        for (const std::string& scenario_id : truth.ids) {
           if (!push(scenario_id)) break;
         }
         return absl::OkStatus();
@@ -88,7 +104,7 @@ absl::StatusOr<std::map<std::string, double>> ConstantVelocityMetaMetrics(
       [&](std::string& scenario_id) -> absl::Status {
         const std::string where =
             absl::StrCat("constant-velocity rollouts of scenario '", scenario_id, "'");
-        absl::StatusOr<metrics::SimAgentsLog> log = NativeLog(index, scenario_id);
+        absl::StatusOr<metrics::SimAgentsLog> log = TruthLog(truth, scenario_id);
         if (!log.ok()) return Prefixed(log.status(), where);
         absl::StatusOr<metrics::SceneRealism> realism =
             metrics::ScoreSceneRealism(*log, metrics::ConstantVelocityRollouts(*log), config);
@@ -104,47 +120,60 @@ absl::StatusOr<std::map<std::string, double>> ConstantVelocityMetaMetrics(
   return scores;
 }
 
-absl::StatusOr<std::set<std::string>> SelectSubset(const ScoreOptions& options,
-                                                   const waymo::ScenarioIndex& index,
+absl::StatusOr<std::set<std::string>> SelectSubset(const ScoreOptions& options, const Truth& truth,
                                                    const metrics::RealismConfig& config,
                                                    const ScoreProgress& progress) {
-  std::vector<std::string> ids;
-  ids.reserve(index.locations().size());
-  for (const auto& [scenario_id, location] : index.locations()) ids.push_back(scenario_id);
   if (options.subset != ScoreSubset::kC500) {
-    return SelectIdSubset(options.subset, std::move(ids), options.subset_seed);
+    return SelectIdSubset(options.subset,
+                          std::vector<std::string>(truth.ids.begin(), truth.ids.end()),
+                          options.subset_seed);
   }
   TRAJBENCH_ASSIGN_OR_RETURN(const auto scores,
-                             ConstantVelocityMetaMetrics(index, config, options.threads, progress));
+                             ConstantVelocityMetaMetrics(truth, config, options.threads, progress));
   TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<std::string> chosen, metrics::SelectC500(scores));
   return std::set<std::string>(chosen.begin(), chosen.end());
 }
 
-// The truth index and the chosen subset of its scenarios.
-struct Truth {
-  waymo::ScenarioIndex index;
-  std::set<std::string> subset;
-};
+// The truth paths when they are all scene caches; none when none is; InvalidArgument for a mix.
+absl::StatusOr<std::vector<std::string>> TruthCaches(const std::vector<std::string>& paths) {
+  std::vector<std::string> caches;
+  for (const std::string& path : paths) {
+    if (IsSceneCacheFile(path)) caches.push_back(path);
+  }
+  if (!caches.empty() && caches.size() != paths.size()) {
+    return absl::InvalidArgumentError(absl::StrCat("the truth mixes scene caches (", caches.front(),
+                                                   ") with other files: give one kind"));
+  }
+  return caches;
+}
 
 absl::StatusOr<Truth> PrepareTruth(const ScoreOptions& options, const ScoreProgress& progress) {
-  TRAJBENCH_ASSIGN_OR_RETURN(const RawSources sources, FindRawSources(options.truth_paths));
-  if (!sources.a2_scenario_dirs.empty()) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        sources.a2_scenario_dirs.front(), ": an A2 scenario directory is no truth for ",
-        ScoreFormatName(options.format), " (WO scenario shards)"));
-  }
   Truth truth;
-  TRAJBENCH_ASSIGN_OR_RETURN(
-      truth.index,
-      waymo::ScenarioIndex::Build(sources.wo_shards, [&progress](int64_t done, int64_t total) {
-        if (progress) progress("index", done, total);
-      }));
+  TRAJBENCH_ASSIGN_OR_RETURN(const std::vector<std::string> caches,
+                             TruthCaches(options.truth_paths));
+  if (!caches.empty()) {
+    TRAJBENCH_ASSIGN_OR_RETURN(truth.cache, CacheTruth::Open(caches));
+    for (const std::string& id : truth.cache->ids()) truth.ids.insert(id);
+  } else {
+    TRAJBENCH_ASSIGN_OR_RETURN(const RawSources sources, FindRawSources(options.truth_paths));
+    if (!sources.a2_scenario_dirs.empty()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          sources.a2_scenario_dirs.front(), ": an A2 scenario directory is no truth for ",
+          ScoreFormatName(options.format), " (WO scenario shards or scene caches)"));
+    }
+    TRAJBENCH_ASSIGN_OR_RETURN(
+        truth.index,
+        waymo::ScenarioIndex::Build(sources.wo_shards, [&progress](int64_t done, int64_t total) {
+          if (progress) progress("index", done, total);
+        }));
+    for (const auto& [id, location] : truth.index->locations()) truth.ids.insert(id);
+  }
   TRAJBENCH_ASSIGN_OR_RETURN(const metrics::RealismConfig config,
                              metrics::RealismConfigByName(options.config));
-  TRAJBENCH_ASSIGN_OR_RETURN(truth.subset, SelectSubset(options, truth.index, config, progress));
+  TRAJBENCH_ASSIGN_OR_RETURN(truth.subset, SelectSubset(options, truth, config, progress));
   if (truth.subset.empty()) {
     return absl::FailedPreconditionError(
-        absl::StrCat("the subset ", ScoreSubsetName(options.subset), " of the ", truth.index.size(),
+        absl::StrCat("the subset ", ScoreSubsetName(options.subset), " of the ", truth.ids.size(),
                      " truth scenarios is empty"));
   }
   return truth;
@@ -165,7 +194,7 @@ absl::Status StreamAndScore(
         parse_shard,
     const std::function<absl::Status(ScenarioItem<Scenario>&)>& score,
     const ScoreProgress& progress, ScoreResult* result) {
-  result->truth_scenarios = truth.index.size();
+  result->truth_scenarios = static_cast<int64_t>(truth.ids.size());
   result->subset_scenarios = static_cast<int64_t>(truth.subset.size());
   std::map<std::string, std::string> seen;  // scenario id -> the shard it came from
   StageCounter counter(progress, "score", result->subset_scenarios);
@@ -185,9 +214,9 @@ absl::Status StreamAndScore(
                   absl::StrCat("scenario '", scenario_id,
                                "' occurs twice in the submission: ", it->second, " and ", source));
             }
-            if (truth.index.Find(scenario_id) == nullptr) {
-              return absl::NotFoundError(absl::StrCat("scenario '", scenario_id, "' of ", source,
-                                                      " is not in the truth shards"));
+            if (truth.ids.count(scenario_id) == 0) {
+              return absl::NotFoundError(
+                  absl::StrCat("scenario '", scenario_id, "' of ", source, " is not in the truth"));
             }
             if (truth.subset.count(scenario_id) == 0) {
               ++result->skipped_scenarios;
@@ -230,18 +259,21 @@ absl::Status ScoreSimAgents(const ScoreOptions& options, const Truth& truth,
   result->config = config.name;
   metrics::MetricAccumulator accumulator;
   std::mutex mutex;
-  const auto parse = [](std::string& bytes,
-                        const std::string& source) -> absl::StatusOr<std::vector<Rollouts>> {
+  // The challenge's checks (80 steps, ...) apply to native truth; against a cache the rollouts are
+  // checked against each scene's own horizon by RolloutsFromSubmission.
+  const bool native = !truth.cache.has_value();
+  const auto parse = [native](std::string& bytes,
+                              const std::string& source) -> absl::StatusOr<std::vector<Rollouts>> {
     TRAJBENCH_ASSIGN_OR_RETURN(waymo::SimAgentsSubmission submission,
                                waymo::ParseSimAgentsSubmission(bytes, source));
-    if (absl::Status valid = waymo::ValidateSimAgentsSubmission(submission); !valid.ok()) {
-      return Prefixed(valid, source);
-    }
+    const absl::Status valid =
+        native ? waymo::ValidateSimAgentsSubmission(submission) : absl::OkStatus();
+    if (!valid.ok()) return Prefixed(valid, source);
     return std::move(submission.scenario_rollouts);
   };
   const auto score = [&](ScenarioItem<Rollouts>& item) -> absl::Status {
     TRAJBENCH_ASSIGN_OR_RETURN(const metrics::SimAgentsLog log,
-                               NativeLog(truth.index, item.scenario.scenario_id));
+                               TruthLog(truth, item.scenario.scenario_id));
     TRAJBENCH_ASSIGN_OR_RETURN(const metrics::SimAgentsRollouts rollouts,
                                metrics::RolloutsFromSubmission(item.scenario, log));
     item.scenario = Rollouts();
@@ -260,6 +292,10 @@ absl::Status ScoreSimAgents(const ScoreOptions& options, const Truth& truth,
 absl::Status ScoreWaymoMotion(const ScoreOptions& options, const Truth& truth,
                               const ScoreProgress& progress, ScoreResult* result) {
   using Predictions = waymo::MotionScenarioPredictions;
+  if (!truth.index) {
+    return absl::InvalidArgumentError(
+        "waymo-motion submissions are scored against WO scenario shards, not scene caches");
+  }
   const metrics::MotionMetricsConfig config;
   result->config = "motion-challenge";
   TRAJBENCH_ASSIGN_OR_RETURN(metrics::MotionMetricsAccumulator accumulator,
@@ -276,7 +312,7 @@ absl::Status ScoreWaymoMotion(const ScoreOptions& options, const Truth& truth,
   };
   const auto score = [&](ScenarioItem<Predictions>& item) -> absl::Status {
     TRAJBENCH_ASSIGN_OR_RETURN(const scene::RawScene raw,
-                               truth.index.Read(item.scenario.scenario_id));
+                               truth.index->Read(item.scenario.scenario_id));
     TRAJBENCH_ASSIGN_OR_RETURN(const metrics::MotionScenarioScore scenario_score,
                                metrics::ScoreMotionScenario(raw, item.scenario, config));
     std::lock_guard<std::mutex> lock(mutex);
