@@ -1,1 +1,7 @@
 add_subdirectory(metrics)
+add_subdirectory(predictor)
+foreach(dir plugin_host eval)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
