@@ -1,0 +1,1 @@
+trajbench_plugin(constant_velocity DEPS trajbench::baseline_common)

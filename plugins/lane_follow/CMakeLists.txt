@@ -1,0 +1,1 @@
+trajbench_plugin(lane_follow DEPS trajbench::baseline_common)

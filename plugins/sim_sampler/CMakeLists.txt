@@ -1,0 +1,1 @@
+trajbench_plugin(sim_sampler DEPS trajbench::baseline_common)
