@@ -12,12 +12,12 @@
 #include "absl/strings/str_cat.h"
 #include "clients/cli/a2_forecast_prediction.h"
 #include "clients/cli/cache_truth.h"
-#include "clients/cli/producer_workers.h"
 #include "clients/cli/raw_sources.h"
 #include "datasets/argoverse2/a2_scenario_reader.h"
 #include "datasets/argoverse2/a2_submission.h"
 #include "datasets/homogenize/homogenizer.h"
 #include "datasets/scene/status_macros.h"
+#include "server/eval/producer_workers.h"
 #include "server/metrics/marginal/joint_metrics.h"
 #include "server/metrics/marginal/marginal_metrics.h"
 #include "server/metrics/stats/metric_accumulator.h"
@@ -198,7 +198,7 @@ absl::Status ScoreA2Submissions(const ScoreOptions& options, const ScoreProgress
     if (progress) progress("score", count, result->subset_scenarios);
     return absl::OkStatus();
   };
-  TRAJBENCH_RETURN_IF_ERROR(RunProducerWorkers<ForecastItem>(
+  TRAJBENCH_RETURN_IF_ERROR(eval::RunProducerWorkers<ForecastItem>(
       options.threads, static_cast<size_t>(2 * std::max(options.threads, 1)), produce, work));
 
   const absl::Status missing = MissingScenariosError(subset, seen, &result->missing_scenarios);

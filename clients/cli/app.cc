@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "clients/cli/demo_command.h"
+#include "clients/cli/eval_command.h"
 #include "clients/cli/import_command.h"
 #include "clients/cli/inspect_command.h"
 #include "clients/cli/poly_fit_command.h"
@@ -24,6 +25,7 @@ int RunApp(int argc, char** argv) {
   AddInspectCommand(app, exit_code);
   AddImportCommand(app, exit_code);
   AddScoreCommand(app, exit_code);
+  AddEvalCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -17,7 +17,7 @@ constexpr auto kRedrawInterval = std::chrono::milliseconds(100);
 }  // namespace
 
 std::string FormatProgressLine(const std::string& label, int64_t done, int64_t total,
-                               double seconds, int width) {
+                               double seconds, int width, int64_t failed) {
   const double rate = seconds > 0.0 ? static_cast<double>(done) / seconds : 0.0;
   std::string line = label;
   if (total > 0) {
@@ -32,6 +32,7 @@ std::string FormatProgressLine(const std::string& label, int64_t done, int64_t t
   if (total > 0 && rate > 0.0 && done < total) {
     absl::StrAppend(&line, absl::StrFormat("  ETA %.0fs", (total - done) / rate));
   }
+  if (failed > 0) absl::StrAppend(&line, "  ", failed, " failed");
   return line;
 }
 
@@ -51,6 +52,16 @@ void ProgressBar::SetTotal(int64_t total) {
 
 void ProgressBar::Update(int64_t done) {
   std::lock_guard<std::mutex> lock(mutex_);
+  UpdateLocked(done);
+}
+
+void ProgressBar::Update(int64_t done, int64_t failed) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  failed_ = failed;
+  UpdateLocked(done);
+}
+
+void ProgressBar::UpdateLocked(int64_t done) {
   done_ = done;
   const auto now = std::chrono::steady_clock::now();
   if (now - last_draw_ < kRedrawInterval) return;
@@ -76,7 +87,7 @@ void ProgressBar::Draw(bool final) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::fprintf(stderr, "\r%s\033[K%s",
-               FormatProgressLine(label_, done_, total_, seconds, kBarWidth).c_str(),
+               FormatProgressLine(label_, done_, total_, seconds, kBarWidth, failed_).c_str(),
                final ? "\n" : "");
   std::fflush(stderr);
 }

@@ -23,17 +23,22 @@ class ProgressBar {
   void SetTotal(int64_t total);
   // Records that `done` items are finished.
   void Update(int64_t done);
+  // Records that `done` items are finished, `failed` of them failed (shown when > 0).
+  void Update(int64_t done, int64_t failed);
   // Writes `line` (and a newline) to stderr above the bar, whether or not the bar is drawn.
   void Print(const std::string& line);
   // Draws the final state and ends the line (also done by the destructor).
   void Finish();
 
  private:
+  // Update's body; mutex_ is held.
+  void UpdateLocked(int64_t done);
   void Draw(bool final);
 
   std::string label_;
   int64_t total_;
   int64_t done_ = 0;
+  int64_t failed_ = 0;
   bool enabled_;
   bool finished_ = false;
   std::chrono::steady_clock::time_point start_;
@@ -41,9 +46,10 @@ class ProgressBar {
   std::mutex mutex_;
 };
 
-// Formats a bar line: "label [#####.....]  50/100  12.3/s  ETA 4s". Exposed for tests.
+// Formats a bar line: "label [#####.....]  50/100  12.3/s  ETA 4s", followed by "  3 failed" when
+// `failed` > 0. Exposed for tests.
 std::string FormatProgressLine(const std::string& label, int64_t done, int64_t total,
-                               double seconds, int width);
+                               double seconds, int width, int64_t failed = 0);
 
 }  // namespace trajbench::cli
 

@@ -14,18 +14,18 @@
 #include "absl/strings/str_join.h"
 #include "clients/cli/a2_score.h"
 #include "clients/cli/cache_truth.h"
-#include "clients/cli/producer_workers.h"
 #include "clients/cli/raw_sources.h"
 #include "clients/cli/submission_shard_stream.h"
 #include "datasets/scene/status_macros.h"
 #include "datasets/waymo/motion_submission.h"
 #include "datasets/waymo/scenario_index.h"
 #include "datasets/waymo/sim_agents_submission.h"
+#include "server/eval/aggregate_metrics.h"
+#include "server/eval/producer_workers.h"
 #include "server/metrics/realism/constant_velocity_rollouts.h"
 #include "server/metrics/realism/realism_config.h"
 #include "server/metrics/realism/scene_realism.h"
 #include "server/metrics/realism/sim_agents_inputs.h"
-#include "server/metrics/stats/bootstrap.h"
 #include "server/metrics/stats/metric_accumulator.h"
 #include "server/metrics/stats/scene_subsets.h"
 #include "server/metrics/waymo_motion/motion_metrics_accumulator.h"
@@ -93,7 +93,7 @@ absl::StatusOr<std::map<std::string, double>> ConstantVelocityMetaMetrics(
   std::map<std::string, double> scores;
   std::mutex mutex;
   StageCounter counter(progress, "constant velocity", static_cast<int64_t>(truth.ids.size()));
-  const absl::Status status = RunProducerWorkers<std::string>(
+  const absl::Status status = eval::RunProducerWorkers<std::string>(
       threads, QueueCapacity(threads),
       [&truth](const std::function<bool(std::string)>& push) {
         for (const std::string& scenario_id : truth.ids) {
@@ -238,7 +238,7 @@ absl::Status StreamAndScore(
     counter.Done();
     return absl::OkStatus();
   };
-  TRAJBENCH_RETURN_IF_ERROR(RunProducerWorkers<ScenarioItem<Scenario>>(
+  TRAJBENCH_RETURN_IF_ERROR(eval::RunProducerWorkers<ScenarioItem<Scenario>>(
       options.threads, QueueCapacity(options.threads), produce, work));
   const absl::Status missing =
       MissingScenariosError(truth.subset, seen, &result->missing_scenarios);
@@ -363,16 +363,10 @@ absl::Status MissingScenariosError(const std::set<std::string>& subset,
 
 absl::Status SetAggregateMetrics(const metrics::MetricAccumulator& accumulator, uint64_t seed,
                                  ScoreResult* result) {
-  for (const auto& [key, value] : accumulator.Aggregate().values) {
-    result->metrics[key] = value.value;
-  }
-  metrics::BootstrapOptions bootstrap;
-  bootstrap.seed = seed;
-  TRAJBENCH_ASSIGN_OR_RETURN(const auto intervals,
-                             metrics::BootstrapIntervals(accumulator, bootstrap));
-  for (const auto& [key, interval] : intervals) {
-    result->intervals[key] = {interval.lower, interval.upper};
-  }
+  TRAJBENCH_ASSIGN_OR_RETURN(eval::AggregatedMetrics aggregated,
+                             eval::AggregateWithIntervals(accumulator, seed));
+  for (const auto& [key, value] : aggregated.values) result->metrics[key] = value;
+  for (const auto& [key, interval] : aggregated.ci95) result->intervals[key] = interval;
   return absl::OkStatus();
 }
 

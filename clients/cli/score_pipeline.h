@@ -8,9 +8,9 @@
 // constant-velocity rollouts, computed for every truth scenario first, scenarios whose meta
 // metric is not finite being left out of the choice. Then the submission is streamed shard by
 // shard (submission_shard_stream.h) and every scenario of the subset is scored by `threads`
-// workers fed through a bounded queue (producer_workers.h), its truth read at its index offset;
-// scenarios of the submission outside the subset are skipped (counted). Both WO formats use the
-// native protocol (current step 10, 80 future steps):
+// workers fed through a bounded queue (server/eval/producer_workers.h), its truth read at its index
+// offset; scenarios of the submission outside the subset are skipped (counted). Both WO formats use
+// the native protocol (current step 10, 80 future steps):
 // - waymo-sim-agents: each shard parsed as a SimAgentsChallengeSubmission and checked with
 //   ValidateSimAgentsSubmission; per scenario SimAgentsLogFromRawScene, RolloutsFromSubmission,
 //   ScoreSceneRealism with the chosen config. Metrics: MetricAccumulator's aggregate of the

@@ -23,5 +23,13 @@ TEST(ProgressLineTest, OvershootIsClampedToAFullBar) {
   EXPECT_EQ(FormatProgressLine("x", 12, 10, 1.0, 5), "x [#####] 12/10  12.0/s");
 }
 
+TEST(ProgressLineTest, FailuresFollowTheEta) {
+  // 20 of 80 in 4 s: 5 items/s, 60 left -> 12 s; 2 of 8 cells filled; 3 failed.
+  EXPECT_EQ(FormatProgressLine("eval a2_val", 20, 80, 4.0, 8, 3),
+            "eval a2_val [##......] 20/80  5.0/s  ETA 12s  3 failed");
+  EXPECT_EQ(FormatProgressLine("eval a2_val", 20, 80, 4.0, 8, 0),
+            "eval a2_val [##......] 20/80  5.0/s  ETA 12s");
+}
+
 }  // namespace
 }  // namespace trajbench::cli

@@ -1,4 +1,4 @@
-#include "clients/cli/producer_workers.h"
+#include "server/eval/producer_workers.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <stdexcept>
 
-namespace trajbench::cli {
+namespace trajbench::eval {
 namespace {
 
 // Pushes 0, 1, ..., count - 1 and counts the accepted pushes.
@@ -87,4 +87,4 @@ TEST(ProducerWorkersTest, ProducerErrorIsReturned) {
 }
 
 }  // namespace
-}  // namespace trajbench::cli
+}  // namespace trajbench::eval

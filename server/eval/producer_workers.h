@@ -10,8 +10,8 @@
 // An exception from `produce` or `work` (e.g. std::bad_alloc on a huge input) is such an error
 // (Internal, with its message), and a thread that cannot be started is ResourceExhausted: nothing
 // escapes, and every started thread is joined before the function returns.
-#ifndef TRAJBENCH_CLIENTS_CLI_PRODUCER_WORKERS_H_
-#define TRAJBENCH_CLIENTS_CLI_PRODUCER_WORKERS_H_
+#ifndef TRAJBENCH_SERVER_EVAL_PRODUCER_WORKERS_H_
+#define TRAJBENCH_SERVER_EVAL_PRODUCER_WORKERS_H_
 
 #include <algorithm>
 #include <condition_variable>
@@ -27,7 +27,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 
-namespace trajbench::cli {
+namespace trajbench::eval {
 
 // `call()` as a status, an escaping exception becoming an Internal error.
 template <typename Call>
@@ -109,6 +109,6 @@ absl::Status RunProducerWorkers(
   return first_error;
 }
 
-}  // namespace trajbench::cli
+}  // namespace trajbench::eval
 
-#endif  // TRAJBENCH_CLIENTS_CLI_PRODUCER_WORKERS_H_
+#endif  // TRAJBENCH_SERVER_EVAL_PRODUCER_WORKERS_H_

@@ -1,0 +1,1 @@
+trajbench_unit_tests(eval DEPS trajbench::eval)
