@@ -1,0 +1,1 @@
+trajbench_plugin(fault DEPS nlohmann_json::nlohmann_json)
