@@ -43,17 +43,20 @@ AgentState CurrentState(const plugin::Scene& scene, int agent) {
   while (previous >= 0 && !scene.valid(agent, previous)) --previous;
 
   const double dt = scene.dt();
+  const bool usable_dt = std::isfinite(dt) && dt > 0.0;
   AgentState state;
   state.type = scene.type(agent);
   state.position = PositionAt(scene, agent, last);
-  state.time = (last - num_steps + 1) * dt;
+  state.time = usable_dt ? (last - num_steps + 1) * dt : 0.0;
   if (FiniteVelocity(scene, agent, last)) {
     state.velocity = Eigen::Vector2d(scene.vx(agent, last), scene.vy(agent, last));
-  } else if (previous >= 0 && std::isfinite(dt) && dt > 0.0) {
+  } else if (previous >= 0 && usable_dt) {
     state.velocity =
         (state.position - PositionAt(scene, agent, previous)) / ((last - previous) * dt);
+    // A tiny dt or far-apart positions can overflow: no usable velocity then.
+    if (!state.velocity.allFinite()) state.velocity = Eigen::Vector2d::Zero();
   }
-  state.speed = state.velocity.norm();
+  state.speed = std::hypot(state.velocity.x(), state.velocity.y());
   const double heading = scene.heading(agent, last);
   if (std::isfinite(heading)) {
     state.heading = heading;
@@ -61,12 +64,17 @@ AgentState CurrentState(const plugin::Scene& scene, int agent) {
     state.heading = std::atan2(state.velocity.y(), state.velocity.x());
   }
 
-  if (std::isfinite(dt) && dt > 0.0 && FiniteVelocity(scene, agent, last)) {
-    const int window_steps = std::max(1, static_cast<int>(std::lround(kAccelerationWindow / dt)));
+  if (usable_dt && FiniteVelocity(scene, agent, last) && last > 0) {
+    // The window in steps, computed in floating point and clamped to the history before it
+    // becomes an integer, so that a tiny dt can neither overflow nor make the scan long.
+    const double window = std::round(kAccelerationWindow / dt);
+    const int window_steps =
+        window >= static_cast<double>(last) ? last : std::max(1, static_cast<int>(window));
     for (int step = last - window_steps; step < last; ++step) {
-      if (step < 0 || !scene.valid(agent, step) || !FiniteVelocity(scene, agent, step)) continue;
+      if (!scene.valid(agent, step) || !FiniteVelocity(scene, agent, step)) continue;
       const double earlier_speed = std::hypot(scene.vx(agent, step), scene.vy(agent, step));
-      state.longitudinal_acceleration = (state.speed - earlier_speed) / ((last - step) * dt);
+      const double acceleration = (state.speed - earlier_speed) / ((last - step) * dt);
+      if (std::isfinite(acceleration)) state.longitudinal_acceleration = acceleration;
       break;
     }
   }

@@ -6,7 +6,9 @@
 //   two last valid positions; otherwise zero.
 // - Heading: the view's heading when finite; otherwise the direction of the velocity; otherwise 0.
 // - Longitudinal acceleration: the change of speed between that step and a valid step about one
-//   second earlier (finite velocities only), divided by their time difference; 0 when unavailable.
+//   second earlier (finite velocities only; the window is clamped to the history, so a tiny dt
+//   scans at most the history), divided by their time difference; 0 when unavailable or when
+//   that quotient overflows. A finite-difference velocity that overflows counts as unavailable.
 // An agent with no valid step, or with a non-finite position at a valid step used here, throws
 // plugin::Error(TRAJBENCH_INVALID_ARGUMENT) naming the scene, the agent index and its id.
 #ifndef TRAJBENCH_PLUGINS_BASELINE_COMMON_AGENT_STATE_H_

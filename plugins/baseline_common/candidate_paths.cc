@@ -11,6 +11,7 @@ namespace {
 // Bounds on the search so that a dense map cannot blow up the path count.
 constexpr int kMaxPathLanes = 12;
 constexpr int kMaxRawPathsPerStart = 16;
+constexpr int kMaxStartLanes = 32;
 // Successor points closer than this to the previous lane's end are dropped when concatenating.
 constexpr double kJoinDistance = 0.5;
 
@@ -81,28 +82,41 @@ std::vector<CandidatePath> FindCandidatePaths(const LaneGraph& graph, const Agen
   if (!FollowsLanes(state.type) || max_paths < 1) return candidates;
   const double distance_goal = std::max(travel_distance, 1.0);
   const auto& lanes = graph.lanes();
-  for (size_t start = 0; start < lanes.size(); ++start) {
-    if (!MayUseLane(state.type, lanes[start].type)) continue;
-    const Polyline& centerline = lanes[start].centerline;
-    const Polyline::Projection projection = centerline.Project(state.position);
-    if (projection.distance > kLaneSearchRadius) continue;
+  struct Start {
+    int lane;
+    Polyline::Projection projection;
+    double heading_error;
+    double log_plausibility;
+  };
+  std::vector<Start> starts;
+  for (size_t lane = 0; lane < lanes.size(); ++lane) {
+    if (!MayUseLane(state.type, lanes[lane].type)) continue;
+    const Polyline::Projection projection = lanes[lane].centerline.Project(state.position);
+    if (!(projection.distance <= kLaneSearchRadius)) continue;
     const double heading_error = WrapAngle(state.heading - projection.heading);
-    if (std::abs(heading_error) > kLaneSearchHeading) continue;
-
-    std::vector<std::vector<int>> sequences;
-    std::vector<int> sequence = {static_cast<int>(start)};
-    const SearchContext context{graph, state.type, distance_goal, sequences};
-    Extend(context, sequence, centerline.length() - projection.s);
+    if (!(std::abs(heading_error) <= kLaneSearchHeading)) continue;
     const double log_plausibility = -0.5 * std::pow(projection.lateral / kLateralSigma, 2) -
                                     0.5 * std::pow(heading_error / kHeadingSigma, 2);
+    starts.push_back({static_cast<int>(lane), projection, heading_error, log_plausibility});
+  }
+  std::stable_sort(starts.begin(), starts.end(), [](const Start& a, const Start& b) {
+    return a.log_plausibility > b.log_plausibility;
+  });
+  if (starts.size() > static_cast<size_t>(kMaxStartLanes)) starts.resize(kMaxStartLanes);
+
+  for (const Start& start : starts) {
+    std::vector<std::vector<int>> sequences;
+    std::vector<int> sequence = {start.lane};
+    const SearchContext context{graph, state.type, distance_goal, sequences};
+    Extend(context, sequence, lanes[start.lane].centerline.length() - start.projection.s);
     for (const std::vector<int>& lane_sequence : sequences) {
       CandidatePath candidate;
       candidate.path = Concatenate(graph, lane_sequence);
       if (candidate.path.empty()) continue;
-      candidate.start_s = projection.s;
-      candidate.lateral = projection.lateral;
-      candidate.heading_error = heading_error;
-      candidate.log_plausibility = log_plausibility;
+      candidate.start_s = start.projection.s;
+      candidate.lateral = start.projection.lateral;
+      candidate.heading_error = start.heading_error;
+      candidate.log_plausibility = start.log_plausibility;
       candidate.lanes = lane_sequence;
       candidates.push_back(std::move(candidate));
     }

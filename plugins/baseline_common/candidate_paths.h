@@ -6,6 +6,9 @@
 // best first, de-duplicated (two paths whose points at half and at the full travel distance are
 // both within kDuplicateDistance are one) and capped at max_paths.
 // Agents that do not use lanes (pedestrians, static, other, unknown) get no path.
+// Bounded on any map, cycles and ring roads included: at most the 32 most plausible start lanes,
+// a path never holds a lane twice and at most 12 lanes, at most 16 raw paths per start lane, and
+// LaneGraph caps the successors per lane.
 #ifndef TRAJBENCH_PLUGINS_BASELINE_COMMON_CANDIDATE_PATHS_H_
 #define TRAJBENCH_PLUGINS_BASELINE_COMMON_CANDIDATE_PATHS_H_
 

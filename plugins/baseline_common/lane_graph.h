@@ -2,6 +2,11 @@
 // successors inferred from geometry, since the view carries no connectivity: lane f follows lane e
 // when f starts within kSuccessorGap of e's end and their headings there differ by less than
 // kSuccessorHeading. Elements with fewer than two distinct finite points are skipped.
+//
+// Cost: lane start points are indexed in a uniform grid of cell kSuccessorGap, so each lane end
+// looks only at the starts in its 3 x 3 cells. A lane keeps at most kMaxSuccessors successors (the
+// nearest starts, ties by lane order). A view with more than kMaxLanes usable lanes throws
+// plugin::Error(TRAJBENCH_INVALID_ARGUMENT) naming the scene and the count.
 #ifndef TRAJBENCH_PLUGINS_BASELINE_COMMON_LANE_GRAPH_H_
 #define TRAJBENCH_PLUGINS_BASELINE_COMMON_LANE_GRAPH_H_
 
@@ -14,6 +19,8 @@ namespace trajbench::baselines {
 
 inline constexpr double kSuccessorGap = 2.0;        // metres
 inline constexpr double kSuccessorHeading = 0.785;  // radians (45 degrees)
+inline constexpr int kMaxSuccessors = 8;
+inline constexpr int kMaxLanes = 20000;
 
 struct Lane {
   int element = 0;  // map element index in the view

@@ -63,7 +63,6 @@ void CheckRequest(const std::string& plugin_name, uint32_t supported_tasks,
     Fail(TRAJBENCH_INVALID_ARGUMENT, plugin_name, scene, "output_agents is NULL");
   }
   const auto agents = request.output_agents();
-  if (agents.empty()) Fail(TRAJBENCH_INVALID_ARGUMENT, plugin_name, scene, "no output agents");
   for (size_t slot = 0; slot < agents.size(); ++slot) {
     if (agents[slot] < 0 || agents[slot] >= scene.num_agents()) {
       Fail(TRAJBENCH_INVALID_ARGUMENT, plugin_name, scene,

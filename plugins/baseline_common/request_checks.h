@@ -2,7 +2,8 @@
 // shape is usable (horizon >= 1, finite dt > 0, modes >= 1, output agents inside the scene), the
 // view's agent and map arrays are present and the host buffer matches the request. Throws
 // plugin::Error (TRAJBENCH_UNSUPPORTED for a task the plugin does not serve,
-// TRAJBENCH_INVALID_ARGUMENT otherwise) with a message naming the plugin and the scene.
+// TRAJBENCH_INVALID_ARGUMENT otherwise) with a message naming the plugin and the scene. Zero
+// output agents is a valid request: the plugin then writes only its mode probabilities.
 #ifndef TRAJBENCH_PLUGINS_BASELINE_COMMON_REQUEST_CHECKS_H_
 #define TRAJBENCH_PLUGINS_BASELINE_COMMON_REQUEST_CHECKS_H_
 

@@ -2,6 +2,7 @@
 
 #include "plugins/baseline_common/agent_state.h"
 #include "plugins/baseline_common/config.h"
+#include "plugins/baseline_common/finite_output.h"
 #include "plugins/baseline_common/request_checks.h"
 
 namespace trajbench::baselines {
@@ -43,6 +44,7 @@ void ConstantVelocityPredictor::Predict(const plugin::Scene& scene, const plugin
         output.Set(mode, static_cast<int>(slot), step, position.x(), position.y(), state.heading);
       }
     }
+    HoldWhereNotFinite(output, static_cast<int>(slot), state.position, state.heading);
   }
   for (int mode = 0; mode < num_modes; ++mode) output.SetProbability(mode, 1.0 / num_modes);
 }

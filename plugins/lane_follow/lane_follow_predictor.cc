@@ -7,6 +7,7 @@
 #include "plugins/baseline_common/agent_state.h"
 #include "plugins/baseline_common/candidate_paths.h"
 #include "plugins/baseline_common/config.h"
+#include "plugins/baseline_common/finite_output.h"
 #include "plugins/baseline_common/lane_graph.h"
 #include "plugins/baseline_common/path_motion.h"
 #include "plugins/baseline_common/probabilities.h"
@@ -112,6 +113,7 @@ void LaneFollowPredictor::Predict(const plugin::Scene& scene, const plugin::Requ
         output.Set(mode, static_cast<int>(slot), step, pose.x, pose.y, pose.heading);
       }
     }
+    HoldWhereNotFinite(output, static_cast<int>(slot), state.position, state.heading);
   }
   double total = 0.0;
   for (double p : mode_probability) total += p;

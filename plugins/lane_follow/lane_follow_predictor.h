@@ -8,6 +8,8 @@
 //   -0.5 ((f - 1) / 0.25)^2 added) of the paths, best paths first;
 // - no path (pedestrians, no lane within reach): constant velocity with the same speed variants.
 // Hypotheses are sorted by log weight, the agent's mode probabilities are their softmax.
+// A mode of an agent holding any non-finite value (overflow from huge finite inputs) is replaced
+// by the agent's last known pose at every step (baseline_common/finite_output.h).
 // Joint: scene mode k is the k-th mode of every agent, with probability the mean over agents of
 // their k-th mode probability. Config: {"modes": K} (1..16, default 6). Stateless: thread safe.
 #ifndef TRAJBENCH_PLUGINS_LANE_FOLLOW_LANE_FOLLOW_PREDICTOR_H_

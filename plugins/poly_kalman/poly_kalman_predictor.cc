@@ -9,6 +9,7 @@
 #include "datasets/poly/bernstein_curve.h"
 #include "plugins/baseline_common/agent_state.h"
 #include "plugins/baseline_common/config.h"
+#include "plugins/baseline_common/finite_output.h"
 #include "plugins/baseline_common/path_motion.h"
 #include "plugins/baseline_common/request_checks.h"
 
@@ -21,6 +22,8 @@ constexpr double kMinMovingSpeed = 0.5;       // m/s
 constexpr double kMaxYawRate = 0.8;           // rad/s
 constexpr double kYawRateTimeConstant = 3.0;  // seconds
 constexpr int kSubsteps = 4;
+// Shorter curves make the Bernstein derivatives (which scale with 1 / (s1 - s0)^k) meaningless.
+constexpr double kMinCurveDuration = 1e-3;  // seconds
 
 struct Perturbation {
   int speed;     // in units of speed_sigma
@@ -55,7 +58,9 @@ bool UsableCurve(const plugin::Scene& scene, int agent) {
   if (degree < 1 || degree > poly::kMaxBernsteinDegree) return false;
   const double s0 = scene.history_curve_s0(agent);
   const double s1 = scene.history_curve_s1(agent);
-  if (!std::isfinite(s0) || !std::isfinite(s1) || !(s1 > s0)) return false;
+  if (!std::isfinite(s0) || !std::isfinite(s1) || !(s1 - s0 >= kMinCurveDuration)) {
+    return false;
+  }
   const double* points = scene.history_control_points(agent);
   for (int i = 0; i < 2 * (degree + 1); ++i) {
     if (!std::isfinite(points[i])) return false;
@@ -75,15 +80,23 @@ Kinematics InitialKinematics(const plugin::Scene& scene, int agent) {
   const poly::BernsteinCurve curve(points, scene.history_curve_s0(agent), s1);
   const Eigen::Vector2d velocity = curve.Velocity(s1);
   const Eigen::Vector2d acceleration = curve.Acceleration(s1);
-  k.position = curve.Position(s1);
-  k.time = s1;
-  k.speed = velocity.norm();
-  if (k.speed >= kMinMovingSpeed) {
-    k.heading = std::atan2(velocity.y(), velocity.x());
+  Kinematics from_curve = k;
+  from_curve.position = curve.Position(s1);
+  from_curve.time = s1;
+  from_curve.speed = std::hypot(velocity.x(), velocity.y());
+  if (from_curve.speed >= kMinMovingSpeed) {
+    from_curve.heading = std::atan2(velocity.y(), velocity.x());
     const double cross = velocity.x() * acceleration.y() - velocity.y() * acceleration.x();
-    k.yaw_rate = std::clamp(cross / (k.speed * k.speed), -kMaxYawRate, kMaxYawRate);
+    from_curve.yaw_rate =
+        std::clamp(cross / (from_curve.speed * from_curve.speed), -kMaxYawRate, kMaxYawRate);
   }
-  k.acceleration = acceleration.dot(Eigen::Vector2d(std::cos(k.heading), std::sin(k.heading)));
+  from_curve.acceleration =
+      acceleration.dot(Eigen::Vector2d(std::cos(from_curve.heading), std::sin(from_curve.heading)));
+  const bool finite = from_curve.position.allFinite() && velocity.allFinite() &&
+                      acceleration.allFinite() && std::isfinite(from_curve.speed) &&
+                      std::isfinite(from_curve.heading) && std::isfinite(from_curve.yaw_rate) &&
+                      std::isfinite(from_curve.acceleration);
+  if (finite) k = from_curve;
   return k;
 }
 
@@ -146,6 +159,7 @@ void PolyKalmanPredictor::Predict(const plugin::Scene& scene, const plugin::Requ
                    HeadingAt(k, yaw_rate, elapsed));
       }
     }
+    HoldWhereNotFinite(output, static_cast<int>(slot), k.position, k.heading);
   }
   double total = 0.0;
   for (int mode = 0; mode < num_modes; ++mode) {

@@ -4,22 +4,25 @@
 #include <numbers>
 
 namespace trajbench::baselines {
+namespace {
 
-uint64_t HashText(std::string_view text) {
-  uint64_t hash = 0xcbf29ce484222325ull;
-  for (char c : text) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 0x100000001b3ull;
-  }
-  return hash;
-}
+constexpr uint64_t kGoldenGamma = 0x9e3779b97f4a7c15ull;
 
-uint64_t RandomStream::NextBits() {
-  state_ += 0x9e3779b97f4a7c15ull;
-  uint64_t z = state_;
+uint64_t Finalize(uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   return z ^ (z >> 31);
+}
+
+}  // namespace
+
+uint64_t DeriveSeed(uint64_t seed, uint64_t index) {
+  return Finalize(seed + (index + 1) * kGoldenGamma);
+}
+
+uint64_t RandomStream::NextBits() {
+  state_ += kGoldenGamma;
+  return Finalize(state_);
 }
 
 double RandomStream::Uniform() { return static_cast<double>(NextBits() >> 11) * 0x1.0p-53; }

@@ -1,15 +1,17 @@
 // A small deterministic random stream (SplitMix64) so that the sim_sampler's rollouts depend only
-// on the seed, the scene id and the rollout index, on every platform and standard library.
+// on the request seed, the rollout index and the output slot, on every platform and standard
+// library. Streams for sub-units (rollouts, agents) are derived with DeriveSeed, so neighbouring
+// indices give unrelated streams.
 #ifndef TRAJBENCH_PLUGINS_SIM_SAMPLER_RANDOM_STREAM_H_
 #define TRAJBENCH_PLUGINS_SIM_SAMPLER_RANDOM_STREAM_H_
 
 #include <cstdint>
-#include <string_view>
 
 namespace trajbench::baselines {
 
-// FNV-1a 64-bit hash of `text`.
-uint64_t HashText(std::string_view text);
+// The SplitMix64 output of `seed + (index + 1) * golden-ratio constant`: the seed of sub-stream
+// `index` of the stream seeded by `seed`.
+uint64_t DeriveSeed(uint64_t seed, uint64_t index);
 
 class RandomStream {
  public:

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "plugins/baseline_common/agent_state.h"
 #include "plugins/baseline_common/candidate_paths.h"
 #include "plugins/baseline_common/config.h"
+#include "plugins/baseline_common/finite_output.h"
 #include "plugins/baseline_common/lane_graph.h"
 #include "plugins/baseline_common/path_motion.h"
 #include "plugins/baseline_common/probabilities.h"
@@ -25,6 +28,7 @@ constexpr double kMaxRecoveryAcceleration = 3.0;  // m/s^2
 constexpr double kLateralBand = 2.0;              // metres
 constexpr double kMinHeadingSpeed = 0.5;          // m/s
 constexpr int kRolloutInfoModes = 32;
+constexpr int kMaxAgents = 4096;
 
 double SafeGap(int agent_type) {
   switch (agent_type) {
@@ -67,6 +71,31 @@ size_t DrawIndex(const std::vector<double>& probabilities, double u) {
   return probabilities.size() - 1;
 }
 
+// The agents' positions at the start of a step, sorted by x, for the collision check: an agent
+// only looks at the others whose x lies within its reach. Non-finite positions are left out (they
+// cannot bind anyone).
+class PositionIndex {
+ public:
+  void Build(const std::vector<AgentRollout>& rollout) {
+    by_x_.clear();
+    for (size_t slot = 0; slot < rollout.size(); ++slot) {
+      const Eigen::Vector2d& p = rollout[slot].position;
+      if (p.allFinite()) by_x_.push_back({p.x(), static_cast<int>(slot)});
+    }
+    std::sort(by_x_.begin(), by_x_.end());
+  }
+
+  // Calls visit(slot) for every indexed agent with x in [x - reach, x + reach].
+  template <typename Visit>
+  void ForEachNear(double x, double reach, Visit visit) const {
+    auto it = std::lower_bound(by_x_.begin(), by_x_.end(), std::pair<double, int>{x - reach, -1});
+    for (; it != by_x_.end() && it->first <= x + reach; ++it) visit(it->second);
+  }
+
+ private:
+  std::vector<std::pair<double, int>> by_x_;
+};
+
 }  // namespace
 
 SimSamplerPredictor::SimSamplerPredictor(const std::string& config_json) {
@@ -98,6 +127,14 @@ void SimSamplerPredictor::Predict(const plugin::Scene& scene, const plugin::Requ
   const int steps = request.horizon_steps();
   const auto agents = request.output_agents();
   const int num_agents = static_cast<int>(agents.size());
+  if (num_agents > kMaxAgents) {
+    throw plugin::Error(TRAJBENCH_UNSUPPORTED,
+                        std::string(kName) + ": scene " + std::string(scene.id()) + ": " +
+                            std::to_string(num_agents) + " output agents, more than the " +
+                            std::to_string(kMaxAgents) + " supported");
+  }
+  for (int r = 0; r < num_rollouts; ++r) output.SetProbability(r, 1.0 / num_rollouts);
+  if (num_agents == 0) return;
 
   const LaneGraph graph = LaneGraph::FromScene(scene);
   std::vector<AgentPlan> plans(num_agents);
@@ -114,15 +151,17 @@ void SimSamplerPredictor::Predict(const plugin::Scene& scene, const plugin::Requ
     plan.path_probabilities = SoftmaxOfLogWeights(log_weights);
   }
 
-  const uint64_t base_seed = request.seed() ^ HashText(scene.id());
+  // The host's seed already differs per scene, so it is used as given.
+  const uint64_t seed = request.seed();
   std::vector<AgentRollout> rollout(num_agents);
-  std::vector<Eigen::Vector2d> proposed(num_agents);
+  std::vector<double> advances(num_agents);  // per slot, for the step being computed
+  PositionIndex index;
   for (int r = 0; r < num_rollouts; ++r) {
-    RandomStream random(base_seed ^ (0xd1b54a32d192ed03ull * static_cast<uint64_t>(r + 1)));
+    const uint64_t rollout_seed = DeriveSeed(seed, static_cast<uint64_t>(r));
     for (int slot = 0; slot < num_agents; ++slot) {
       const AgentPlan& plan = plans[slot];
       AgentRollout& agent = rollout[slot];
-      // Always four draws per agent, so that one agent's plan never shifts another's stream.
+      RandomStream random(DeriveSeed(rollout_seed, static_cast<uint64_t>(slot)));
       const double u_path = random.Uniform();
       const double n_speed = random.Normal();
       const double n_lateral = random.Normal();
@@ -148,9 +187,10 @@ void SimSamplerPredictor::Predict(const plugin::Scene& scene, const plugin::Requ
       }
     }
     for (int step = 0; step < steps; ++step) {
+      index.Build(rollout);
       for (int slot = 0; slot < num_agents; ++slot) {
         const AgentPlan& plan = plans[slot];
-        AgentRollout& agent = rollout[slot];
+        const AgentRollout& agent = rollout[slot];
         const double elapsed = (step + 1) * dt - plan.state.time;
         const double duration = step == 0 ? elapsed : dt;
         const double desired_speed = DampedSpeed(agent.speed_factor * plan.state.speed,
@@ -161,19 +201,29 @@ void SimSamplerPredictor::Predict(const plugin::Scene& scene, const plugin::Requ
         const Eigen::Vector2d forward = agent.forward;
         const double gap = SafeGap(plan.state.type);
         const double reach = advance + gap + kLateralBand;
-        for (int other = 0; other < num_agents; ++other) {
-          if (other == slot) continue;
+        index.ForEachNear(agent.position.x(), reach, [&](int other) {
+          if (other == slot) return;
           const Eigen::Vector2d relative = rollout[other].position - agent.position;
           // Only an agent closer than advance + gap along the line, within the band, can bind.
-          if (std::abs(relative.x()) > reach || std::abs(relative.y()) > reach) continue;
+          if (std::abs(relative.y()) > reach) return;
           const double longitudinal = relative.dot(forward);
-          if (longitudinal <= 0.0) continue;
+          if (longitudinal <= 0.0) return;
           const double lateral = std::abs(forward.x() * relative.y() - forward.y() * relative.x());
-          if (lateral >= kLateralBand) continue;
+          if (lateral >= kLateralBand) return;
           advance = std::min(advance, std::max(0.0, longitudinal - gap));
-        }
+        });
+        advances[slot] = advance;
+      }
+      // Every agent checked the others' positions at the start of the step; now all move.
+      for (int slot = 0; slot < num_agents; ++slot) {
+        const AgentPlan& plan = plans[slot];
+        AgentRollout& agent = rollout[slot];
+        const double advance = advances[slot];
+        const double elapsed = (step + 1) * dt - plan.state.time;
+        const double duration = step == 0 ? elapsed : dt;
         agent.travelled += advance;
-        agent.speed = advance / duration;
+        const double step_speed = advance / duration;
+        agent.speed = std::isfinite(step_speed) ? step_speed : agent.speed;
         Eigen::Vector2d next;
         if (agent.path == nullptr) {
           next = agent.position + advance * agent.direction;
@@ -193,7 +243,9 @@ void SimSamplerPredictor::Predict(const plugin::Scene& scene, const plugin::Requ
       }
     }
   }
-  for (int r = 0; r < num_rollouts; ++r) output.SetProbability(r, 1.0 / num_rollouts);
+  for (int slot = 0; slot < num_agents; ++slot) {
+    HoldWhereNotFinite(output, slot, plans[slot].state.position, plans[slot].state.heading);
+  }
 }
 
 }  // namespace trajbench::baselines

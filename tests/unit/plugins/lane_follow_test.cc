@@ -195,5 +195,97 @@ TEST(LaneFollowPlugin, JointCombinesEachAgentsModes) {
   EXPECT_NEAR(call.Position(0, 1, kHorizon - 1).y(), 31.5, 1e-12);
 }
 
+// A ring road: a circle of radius 50 m around the origin cut into four counter-clockwise quarter
+// arcs (a point per 2 degrees), each ending exactly where the next starts with the same heading,
+// so the geometric successors form the cycle 0 -> 1 -> 2 -> 3 -> 0.
+constexpr double kRingRadius = 50.0;
+void AddRing(TestScene& scene) {
+  for (int quarter = 0; quarter < 4; ++quarter) {
+    std::vector<Eigen::Vector2d> points;
+    for (int degree = 90 * quarter; degree <= 90 * (quarter + 1); degree += 2) {
+      const double phi = degree * std::numbers::pi / 180.0;
+      points.emplace_back(kRingRadius * std::cos(phi), kRingRadius * std::sin(phi));
+    }
+    scene.AddMapElement(TRAJBENCH_MAP_VEHICLE_LANE, points);
+  }
+}
+
+// The agent at 45 degrees on the ring drives counter-clockwise at 10 m/s with a constant history
+// (acceleration 0). 60 s is 600 m, almost two laps: the search must stop (no lane twice) and the
+// output stay finite. The nominal mode (speed factor 1, the only path, so the most probable) has
+// covered (j + 1) m at step j: at j = 99, 100 m = 2 rad of arc, so it is at angle pi/4 + 2 on the
+// circle (chords of 2 degrees are within 50 (1 - cos 1 deg) = 8 mm of it).
+TEST(LaneFollowPlugin, RingRoadCycleTerminatesWithFiniteModes) {
+  LoadedPlugin plugin(LANE_FOLLOW_PATH, "{}");
+  ASSERT_TRUE(plugin.ok()) << plugin.error();
+  TestScene scene(10, kDt);
+  const double start = std::numbers::pi / 4;
+  scene.AddMovingAgent(TRAJBENCH_AGENT_VEHICLE,
+                       {kRingRadius * std::cos(start), kRingRadius * std::sin(start)},
+                       {-10.0 * std::sin(start), 10.0 * std::cos(start)});
+  AddRing(scene);
+  constexpr int kLongHorizon = 600;
+  Call call(TRAJBENCH_TASK_MARGINAL, kLongHorizon, kDt, 6, {0});
+  ASSERT_EQ(call.Run(plugin, scene.view()), TRAJBENCH_OK) << call.message();
+  ASSERT_EQ(call.num_modes(), 6);
+  EXPECT_TRUE(call.AllWrittenFinite());
+  EXPECT_NEAR(ProbabilitySum(call), 1.0, 1e-12);
+  const int best = MostProbableMode(call);
+  const double angle = start + 100.0 / kRingRadius;
+  EXPECT_NEAR(call.Position(best, 0, 99).x(), kRingRadius * std::cos(angle), 0.05);
+  EXPECT_NEAR(call.Position(best, 0, 99).y(), kRingRadius * std::sin(angle), 0.05);
+}
+
+// No map at all: every mode is constant velocity with a speed variant. The nominal (most probable)
+// mode of the vehicle at (0, 0) doing (10, 0) is at (10 * 0.1 (j + 1), 0) at step j.
+TEST(LaneFollowPlugin, EmptyMapGivesConstantVelocityModes) {
+  LoadedPlugin plugin(LANE_FOLLOW_PATH, "{}");
+  ASSERT_TRUE(plugin.ok()) << plugin.error();
+  TestScene scene(10, kDt);
+  scene.AddMovingAgent(TRAJBENCH_AGENT_VEHICLE, {0, 0}, {10, 0});
+  Call call(TRAJBENCH_TASK_MARGINAL, kHorizon, kDt, 6, {0});
+  ASSERT_EQ(call.Run(plugin, scene.view()), TRAJBENCH_OK) << call.message();
+  ASSERT_EQ(call.num_modes(), 6);
+  const int best = MostProbableMode(call);
+  for (int j = 0; j < kHorizon; ++j) {
+    EXPECT_NEAR(call.Position(best, 0, j).x(), 1.0 * (j + 1), 1e-9) << "step " << j;
+    EXPECT_NEAR(call.Position(best, 0, j).y(), 0.0, 1e-9) << "step " << j;
+  }
+  // Every mode moves along +x only (speed variants of the same direction).
+  for (int m = 0; m < call.num_modes(); ++m) {
+    EXPECT_NEAR(call.Position(m, 0, kHorizon - 1).y(), 0.0, 1e-9) << "mode " << m;
+  }
+}
+
+// 20,001 disjoint 1 m lanes: one more than the lane graph accepts.
+TEST(LaneFollowPlugin, TooManyLanesIsAnInvalidArgumentNamingTheCount) {
+  LoadedPlugin plugin(LANE_FOLLOW_PATH, "{}");
+  ASSERT_TRUE(plugin.ok()) << plugin.error();
+  TestScene scene(10, kDt);
+  scene.AddMovingAgent(TRAJBENCH_AGENT_VEHICLE, {0, 0}, {10, 0});
+  for (int lane = 0; lane < 20001; ++lane) {
+    scene.AddMapElement(TRAJBENCH_MAP_VEHICLE_LANE, {{3.0 * lane, 10.0}, {3.0 * lane + 1.0, 10.0}});
+  }
+  Call call(TRAJBENCH_TASK_MARGINAL, kHorizon, kDt, 6, {0});
+  EXPECT_EQ(call.Run(plugin, scene.view()), TRAJBENCH_INVALID_ARGUMENT);
+  EXPECT_NE(call.message().find("20001"), std::string::npos) << call.message();
+}
+
+// A lane every 0.5 m along a 2 km straight, each 1 m long: every lane end lies within the 2 m join
+// gap of several starts, and the search from the agent must still stay bounded and finite.
+TEST(LaneFollowPlugin, DenseOverlappingLanesStayBounded) {
+  LoadedPlugin plugin(LANE_FOLLOW_PATH, "{}");
+  ASSERT_TRUE(plugin.ok()) << plugin.error();
+  TestScene scene(10, kDt);
+  scene.AddMovingAgent(TRAJBENCH_AGENT_VEHICLE, {0, 0}, {20, 0});
+  for (int lane = 0; lane < 4000; ++lane) {
+    scene.AddMapElement(TRAJBENCH_MAP_VEHICLE_LANE, {{0.5 * lane - 1.0, 0.0}, {0.5 * lane, 0.0}});
+  }
+  Call call(TRAJBENCH_TASK_MARGINAL, 80, kDt, 6, {0});
+  ASSERT_EQ(call.Run(plugin, scene.view()), TRAJBENCH_OK) << call.message();
+  EXPECT_TRUE(call.AllWrittenFinite());
+  EXPECT_NEAR(ProbabilitySum(call), 1.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace trajbench::plugin_test

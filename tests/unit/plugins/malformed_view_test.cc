@@ -113,6 +113,60 @@ TEST_P(MalformedViewTest, NaNMapPointsAndCurveAreIgnored) {
   EXPECT_TRUE(call.AllWrittenFinite());
 }
 
+// A scene dt of 1e-9 s (and 1e-12 s, where 1 s / dt no longer fits an int): the one-second
+// acceleration window must be clamped to the history instead of walking ~1e9 steps or
+// overflowing. The request's own dt stays 0.1 s.
+TEST_P(MalformedViewTest, TinySceneDtReturnsFiniteOutput) {
+  LoadedPlugin plugin(GetParam().path, "{}");
+  ASSERT_TRUE(plugin.ok()) << plugin.error();
+  for (double scene_dt : {1e-9, 1e-12}) {
+    TestScene scene(kHistory, scene_dt);
+    scene.AddMovingAgent(TRAJBENCH_AGENT_VEHICLE, {10, 5}, {2, -1});
+    Call call(GetParam().task, kHorizon, kDt, GetParam().modes, {0});
+    ASSERT_EQ(call.Run(plugin, scene.view()), TRAJBENCH_OK) << call.message();
+    EXPECT_TRUE(call.AllWrittenFinite()) << "scene dt " << scene_dt;
+  }
+}
+
+// Positions and velocities of 1e150 (finite, far from overflow in every product the baselines
+// form over a 1 s horizon): the output must be finite.
+TEST_P(MalformedViewTest, HugeFinitePositionsAndVelocitiesGiveFiniteOutput) {
+  LoadedPlugin plugin(GetParam().path, "{}");
+  ASSERT_TRUE(plugin.ok()) << plugin.error();
+  TestScene scene = LaneScene();
+  scene.AddMovingAgent(TRAJBENCH_AGENT_VEHICLE, {1e150, 1e150}, {1e150, 1e150});
+  scene.AddMovingAgent(TRAJBENCH_AGENT_PEDESTRIAN, {-1e150, 1e150}, {1e150, -1e150});
+  Call call(GetParam().task, kHorizon, kDt, GetParam().modes, {0, 1, 2});
+  ASSERT_EQ(call.Run(plugin, scene.view()), TRAJBENCH_OK) << call.message();
+  EXPECT_TRUE(call.AllWrittenFinite());
+}
+
+// A velocity of 1e308 m/s overflows every extrapolation within 2 s (1e308 x 1.8 > DBL_MAX):
+// the documented fallback holds the last known pose, so the output is still finite and the
+// well-behaved agent in slot 0 is unaffected (also finite).
+TEST_P(MalformedViewTest, OverflowingExtrapolationHoldsTheLastPose) {
+  LoadedPlugin plugin(GetParam().path, "{}");
+  ASSERT_TRUE(plugin.ok()) << plugin.error();
+  TestScene scene = LaneScene();
+  scene.AddMovingAgent(TRAJBENCH_AGENT_VEHICLE, {1e150, 1e150}, {1e308, 0});
+  Call call(GetParam().task, 20, kDt, GetParam().modes, {0, 1});
+  ASSERT_EQ(call.Run(plugin, scene.view()), TRAJBENCH_OK) << call.message();
+  EXPECT_TRUE(call.AllWrittenFinite());
+}
+
+// Zero output agents is a valid request: status OK and probabilities summing to 1.
+TEST_P(MalformedViewTest, ZeroOutputAgentsGivesOnlyProbabilities) {
+  LoadedPlugin plugin(GetParam().path, "{}");
+  ASSERT_TRUE(plugin.ok()) << plugin.error();
+  TestScene scene = LaneScene();
+  Call call(GetParam().task, kHorizon, kDt, GetParam().modes, {});
+  ASSERT_EQ(call.Run(plugin, scene.view()), TRAJBENCH_OK) << call.message();
+  ASSERT_GE(call.num_modes(), 1);
+  double sum = 0.0;
+  for (int m = 0; m < call.num_modes(); ++m) sum += call.probability(m);
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Baselines, MalformedViewTest,
     ::testing::Values(PluginCase{CONSTANT_VELOCITY_PATH, TRAJBENCH_TASK_MARGINAL, 6},
@@ -132,6 +186,37 @@ TEST(MalformedView, ConstantVelocityUsesFiniteDifferenceForNaNVelocity) {
   for (int j = 0; j < kHorizon; ++j) {
     EXPECT_NEAR(call.Position(0, 0, j).x(), 10 + 0.2 * (j + 1), 1e-9) << "step " << j;
     EXPECT_NEAR(call.Position(0, 0, j).y(), 5 - 0.1 * (j + 1), 1e-9) << "step " << j;
+  }
+}
+
+// The hold fallback, value by value: the agent at (1e150, 1e150) with velocity (1e308, 0) (view
+// heading atan2(0, 1e308) = 0) reaches x = 1e150 + 1e308 x 1.8 = inf at step 17 of 20, so its
+// whole trajectory is replaced by its last known pose (1e150, 1e150, heading 0) at every step.
+TEST(MalformedView, ConstantVelocityHoldsTheLastPoseWhenTheExtrapolationOverflows) {
+  LoadedPlugin plugin(CONSTANT_VELOCITY_PATH, "{}");
+  ASSERT_TRUE(plugin.ok()) << plugin.error();
+  TestScene scene(kHistory, kDt);
+  scene.AddMovingAgent(TRAJBENCH_AGENT_VEHICLE, {1e150, 1e150}, {1e308, 0});
+  Call call(TRAJBENCH_TASK_MARGINAL, 20, kDt, 1, {0});
+  ASSERT_EQ(call.Run(plugin, scene.view()), TRAJBENCH_OK) << call.message();
+  for (int j = 0; j < 20; ++j) {
+    EXPECT_EQ(call.Position(0, 0, j), Eigen::Vector2d(1e150, 1e150)) << "step " << j;
+    EXPECT_EQ(call.Heading(0, 0, j), 0.0) << "step " << j;
+  }
+}
+
+// Huge but non-overflowing: x = 1e150 + 1e150 x 0.1 (j + 1) exactly as constant velocity says.
+TEST(MalformedView, ConstantVelocityExtrapolatesHugeFiniteValues) {
+  LoadedPlugin plugin(CONSTANT_VELOCITY_PATH, "{}");
+  ASSERT_TRUE(plugin.ok()) << plugin.error();
+  TestScene scene(kHistory, kDt);
+  scene.AddMovingAgent(TRAJBENCH_AGENT_VEHICLE, {1e150, 1e150}, {1e150, 1e150});
+  Call call(TRAJBENCH_TASK_MARGINAL, kHorizon, kDt, 1, {0});
+  ASSERT_EQ(call.Run(plugin, scene.view()), TRAJBENCH_OK) << call.message();
+  for (int j = 0; j < kHorizon; ++j) {
+    const double expected = 1e150 * (1.0 + 0.1 * (j + 1));
+    EXPECT_NEAR(call.Position(0, 0, j).x() / expected, 1.0, 1e-12) << "step " << j;
+    EXPECT_NEAR(call.Position(0, 0, j).y() / expected, 1.0, 1e-12) << "step " << j;
   }
 }
 

@@ -105,5 +105,27 @@ TEST(PolyKalmanPlugin, NoCurveFallsBackToConstantVelocity) {
   }
 }
 
+// A curve whose interval is 1e-300 s long: its derivatives (scaled by 1 / (s1 - s0)) overflow, so
+// the plugin must ignore it and fall back to the view's last step, here (0, 0) moving (10, 0) with
+// no acceleration: mode 0 (no perturbation) is at (10 * 0.1 (j + 1), 0) = (j + 1, 0).
+TEST(PolyKalmanPlugin, DegenerateCurveIntervalFallsBackToTheView) {
+  LoadedPlugin plugin(POLY_KALMAN_PATH, "{}");
+  ASSERT_TRUE(plugin.ok()) << plugin.error();
+  TestScene scene(kHistory, kDt);
+  const int a = scene.AddMovingAgent(TRAJBENCH_AGENT_VEHICLE, {0, 0}, {10, 0});
+  TestAgent& agent = scene.agents[a];
+  agent.has_curve = true;
+  agent.curve_s0 = 0.0;
+  agent.curve_s1 = 1e-300;
+  for (int n = 0; n <= 5; ++n) agent.control_points.emplace_back(n, 0.5 * n);
+  Call call(TRAJBENCH_TASK_MARGINAL, kHorizon, kDt, 6, {0});
+  ASSERT_EQ(call.Run(plugin, scene.view()), TRAJBENCH_OK) << call.message();
+  EXPECT_TRUE(call.AllWrittenFinite());
+  for (int j = 0; j < kHorizon; ++j) {
+    EXPECT_NEAR(call.Position(0, 0, j).x(), j + 1.0, 1e-9) << "step " << j;
+    EXPECT_NEAR(call.Position(0, 0, j).y(), 0.0, 1e-9) << "step " << j;
+  }
+}
+
 }  // namespace
 }  // namespace trajbench::plugin_test
