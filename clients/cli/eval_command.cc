@@ -29,6 +29,29 @@ eval::EvalOptions WithProgress(eval::EvalOptions options, ProgressBar* bar) {
   return options;
 }
 
+// How the plugin was opened, with the host limits the request asked for.
+PluginSource SourceOf(const EvalRequest& request) {
+  return PluginSource{request.plugin, request.plugin_config,
+                      SandboxLimits{request.isolation, request.deadline_ms, request.memory_limit_mb,
+                                    request.max_restarts}};
+}
+
+// Reports a run that stopped with `status` on `err` and, with --format junit, writes a JUnit
+// document holding the error to --out or `out`; returns kEvalExitFailed.
+int FailedRun(const EvalRequest& request, const absl::Status& status, std::ostream& out,
+              std::ostream& err) {
+  const std::string message(status.message());
+  err << "trajbench eval: " << message << "\n";
+  if (request.format != "junit") return kEvalExitFailed;
+  const std::string junit = RenderJunitError(message);
+  if (request.out.empty()) {
+    out << junit;
+  } else if (absl::Status written = WriteFileAtomically(request.out, junit); !written.ok()) {
+    err << "trajbench eval: " << written.message() << "\n";
+  }
+  return kEvalExitFailed;
+}
+
 // The report in the requested format and the threshold outcomes.
 struct Report {
   std::string text;
@@ -46,9 +69,7 @@ Report SingleReport(const EvalRequest& request, const EvalPlan& plan,
   } else if (request.format == "junit") {
     report.text = RenderJunit(outcomes, labelled);
   } else {
-    report.text =
-        EvalReportToJson(result, PluginSource{request.plugin, request.plugin_config}).dump(2) +
-        "\n";
+    report.text = DumpJson(EvalReportToJson(result, SourceOf(request)), 2) + "\n";
   }
   report.per_scene = PerSceneJsonLines(labelled);
   for (const FailIfOutcome& outcome : outcomes) report.crossed |= outcome.crossed;
@@ -65,10 +86,7 @@ Report ComparisonReport(const EvalRequest& request, const EvalPlan& plan,
   } else if (request.format == "junit") {
     report.text = RenderJunit(outcomes, labelled);
   } else {
-    report.text =
-        EvalComparisonToJson(comparison, PluginSource{request.plugin, request.plugin_config})
-            .dump(2) +
-        "\n";
+    report.text = DumpJson(EvalComparisonToJson(comparison, SourceOf(request)), 2) + "\n";
   }
   report.per_scene = PerSceneJsonLines(labelled);
   for (const FailIfOutcome& outcome : outcomes) report.crossed |= outcome.crossed;
@@ -96,9 +114,11 @@ int RunEvalCommand(const EvalRequest& request) {
   host.max_restarts = static_cast<int>(request.max_restarts);
   absl::StatusOr<std::unique_ptr<predictor::Predictor>> predictor = plugin_host::OpenPlugin(host);
   if (!predictor.ok()) {
-    std::cerr << "trajbench eval: cannot open the plugin " << request.plugin << ": "
-              << predictor.status().message() << "\n";
-    return kEvalExitFailed;
+    return FailedRun(request,
+                     absl::Status(predictor.status().code(),
+                                  absl::StrCat("cannot open the plugin ", request.plugin, ": ",
+                                               std::string(predictor.status().message()))),
+                     std::cout, std::cerr);
   }
   return RunEvalWithPredictor(request, *plan, **predictor, std::cout, std::cerr);
 }
@@ -181,20 +201,14 @@ int RunEvalWithPredictor(const EvalRequest& request, const EvalPlan& plan,
     absl::StatusOr<eval::EvalResult> result =
         eval::Evaluate(request.data[0], predictor, WithProgress(plan.options, &*bar));
     bar.reset();
-    if (!result.ok()) {
-      err << "trajbench eval: " << result.status().message() << "\n";
-      return kEvalExitFailed;
-    }
+    if (!result.ok()) return FailedRun(request, result.status(), out, err);
     report = SingleReport(request, plan, *result);
   } else {
     std::optional<ProgressBar> id_bar(std::in_place, ProgressLabel(request.data[0]), 0);
     absl::StatusOr<eval::EvalResult> id =
         eval::Evaluate(request.data[0], predictor, WithProgress(plan.options, &*id_bar));
     id_bar.reset();
-    if (!id.ok()) {
-      err << "trajbench eval: " << id.status().message() << "\n";
-      return kEvalExitFailed;
-    }
+    if (!id.ok()) return FailedRun(request, id.status(), out, err);
     eval::EvalOptions ood_options = plan.options;
     ood_options.task = id->task;
     ood_options.horizon_steps = id->horizon_steps;
@@ -202,10 +216,7 @@ int RunEvalWithPredictor(const EvalRequest& request, const EvalPlan& plan,
     absl::StatusOr<eval::EvalResult> ood =
         eval::Evaluate(request.data[1], predictor, WithProgress(ood_options, &*ood_bar));
     ood_bar.reset();
-    if (!ood.ok()) {
-      err << "trajbench eval: " << ood.status().message() << "\n";
-      return kEvalExitFailed;
-    }
+    if (!ood.ok()) return FailedRun(request, ood.status(), out, err);
     report = ComparisonReport(request, plan, eval::CompareRuns(*std::move(id), *std::move(ood)));
   }
   if (request.out.empty()) {

@@ -1,15 +1,19 @@
 // `trajbench eval --plugin LIB [--plugin-config JSON] --data CACHE [--data OOD_CACHE] [--task T]
 // [--horizon N] [--subset all|r20p|c500] [--seed S] [--isolation process|inprocess]
-// [--threads N] [--deadline-ms 10000] [--on-failure fail|count] [--max-failures N]
+// [--threads N] [--deadline-ms 10000] [--memory-limit-mb 8192] [--max-restarts 16]
+// [--on-failure fail|count] [--max-failures N]
 // [--no-postprocess] [--modes 6] [--rollouts 32] [--config 2024] [--out FILE]
 // [--format json|markdown|junit] [--fail-if EXPR ...] [--per-scene FILE]`: evaluates a predictor
 // plugin on a scene cache (server/eval/evaluator.h), or on an ID and an OoD cache with one plugin
 // (opened with `threads` instances) and the deltas between them. A progress bar per cache
 // ("eval <cache stem>", with failures) shows on a terminal. The report (eval_report.h) goes to
 // stdout, or to --out FILE written atomically; --per-scene FILE gets the per-scene JSON lines.
-// --horizon 0 (the default) is the cache's horizon.
+// --horizon 0 (the default) is the cache's horizon. The JSON report records the requested host
+// limits (isolation, deadline, memory limit, restarts) under "sandbox".
 // Exit status: 0 ok; 1 a --fail-if threshold crossed (after the whole report is written); 2 a
-// usage error; 3 the evaluation failed (plugin not loaded, policy fail, cache unreadable, ...).
+// usage error; 3 the evaluation failed (plugin not loaded, policy fail, cache unreadable, ...):
+// the error goes to stderr and, with --format junit, a JUnit document with one errored testcase
+// carrying it goes to --out or stdout.
 #ifndef TRAJBENCH_CLIENTS_CLI_EVAL_COMMAND_H_
 #define TRAJBENCH_CLIENTS_CLI_EVAL_COMMAND_H_
 

@@ -75,9 +75,52 @@ FailIfOutcome CheckValue(const FailIf& check, const std::string& target,
   return outcome;
 }
 
+// The length of the well-formed UTF-8 sequence at the start of `text`, 0 when it is not one
+// (a stray continuation byte, a truncated, overlong or surrogate sequence, or beyond U+10FFFF).
+size_t Utf8SequenceLength(std::string_view text) {
+  const auto byte = [&](size_t i) { return static_cast<unsigned char>(text[i]); };
+  const unsigned char lead = byte(0);
+  if (lead < 0x80) return 1;
+  size_t length = 0;
+  unsigned char low = 0x80;  // bounds of the second byte
+  unsigned char high = 0xBF;
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    if (lead == 0xE0) low = 0xA0;   // overlong
+    if (lead == 0xED) high = 0x9F;  // surrogates
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    if (lead == 0xF0) low = 0x90;   // overlong
+    if (lead == 0xF4) high = 0x8F;  // beyond U+10FFFF
+  } else {
+    return 0;
+  }
+  if (text.size() < length || byte(1) < low || byte(1) > high) return 0;
+  for (size_t i = 2; i < length; ++i) {
+    if (byte(i) < 0x80 || byte(i) > 0xBF) return 0;
+  }
+  return length;
+}
+
+// `text` for an XML 1.0 attribute or element: the five special characters as entities, control
+// characters other than tab, newline and carriage return dropped (XML cannot hold them), U+FFFE /
+// U+FFFF dropped, and every byte that does not start a well-formed UTF-8 sequence replaced by
+// U+FFFD.
 std::string XmlEscape(std::string_view text) {
   std::string escaped;
-  for (const char c : text) {
+  for (size_t at = 0; at < text.size();) {
+    const size_t length = Utf8SequenceLength(text.substr(at));
+    if (length == 0) {
+      escaped += "\xEF\xBF\xBD";
+      ++at;
+      continue;
+    }
+    const std::string_view sequence = text.substr(at, length);
+    at += length;
+    if (sequence == "\xEF\xBF\xBE" || sequence == "\xEF\xBF\xBF") continue;
+    const char c = sequence[0];
     switch (c) {
       case '<':
         escaped += "&lt;";
@@ -95,12 +138,11 @@ std::string XmlEscape(std::string_view text) {
         escaped += "&apos;";
         break;
       default:
-        // Control characters other than tab / newline are not allowed in XML 1.0.
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
-          escaped += ' ';
-        } else {
-          escaped += c;
+        if (length == 1 && static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' &&
+            c != '\r') {
+          break;
         }
+        escaped += sequence;
     }
   }
   return escaped;
@@ -125,7 +167,25 @@ std::string MarkdownSection(const std::string& title, const eval::EvalResult& re
       result.scenes, " scenes, ", result.failed_scenes, " failed\n\n", MarkdownTable(result), "\n");
 }
 
+nlohmann::ordered_json FailureToJson(const eval::SceneFailure& failure) {
+  return {{"scene_id", failure.scene_id},
+          {"code", absl::StatusCodeToString(failure.code)},
+          {"reason", failure.reason}};
+}
+
+nlohmann::ordered_json SandboxToJson(const std::optional<SandboxLimits>& sandbox) {
+  if (!sandbox) return nullptr;
+  return {{"isolation", sandbox->isolation},
+          {"deadline_ms", sandbox->deadline_ms},
+          {"memory_limit_mb", sandbox->memory_limit_mb},
+          {"max_restarts", sandbox->max_restarts}};
+}
+
 }  // namespace
+
+std::string DumpJson(const nlohmann::ordered_json& json, int indent) {
+  return json.dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
 
 nlohmann::ordered_json PluginToJson(const predictor::PredictorInfo& info,
                                     const PluginSource& source) {
@@ -147,12 +207,13 @@ nlohmann::ordered_json PluginToJson(const predictor::PredictorInfo& info,
                                 {"config", config}};
 }
 
-nlohmann::ordered_json EvalResultToJson(const eval::EvalResult& result) {
+nlohmann::ordered_json EvalResultToJson(const eval::EvalResult& result,
+                                        const std::optional<SandboxLimits>& sandbox) {
   nlohmann::ordered_json dropped = nlohmann::ordered_json::object();
   for (const auto& [reason, count] : result.data.dropped) dropped[reason] = count;
   nlohmann::ordered_json failures = nlohmann::ordered_json::array();
   for (const eval::SceneFailure& failure : result.failures) {
-    failures.push_back({{"scene_id", failure.scene_id}, {"reason", failure.reason}});
+    failures.push_back(FailureToJson(failure));
   }
   nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
   for (const auto& [key, value] : result.metrics) metrics[key] = Number(value);
@@ -176,6 +237,9 @@ nlohmann::ordered_json EvalResultToJson(const eval::EvalResult& result) {
       {"subset", eval::SubsetKindName(result.subset)},
       {"seed", result.seed},
       {"failure_policy", eval::FailurePolicyName(result.policy)},
+      {"max_failures", result.max_failures ? nlohmann::ordered_json(*result.max_failures)
+                                           : nlohmann::ordered_json(nullptr)},
+      {"sandbox", SandboxToJson(sandbox)},
       {"postprocess", result.stationary_postprocess},
       {"realism_config", result.realism_config},
       {"scenes", result.scenes},
@@ -193,7 +257,7 @@ nlohmann::ordered_json EvalResultToJson(const eval::EvalResult& result) {
 nlohmann::ordered_json EvalReportToJson(const eval::EvalResult& result,
                                         const PluginSource& source) {
   nlohmann::ordered_json report = {{"plugin", PluginToJson(result.predictor, source)}};
-  report.update(EvalResultToJson(result));
+  report.update(EvalResultToJson(result, source.sandbox));
   return report;
 }
 
@@ -210,8 +274,8 @@ nlohmann::ordered_json EvalComparisonToJson(const eval::EvalComparison& comparis
   return nlohmann::ordered_json{{"plugin", PluginToJson(comparison.id.predictor, source)},
                                 {"task", homogenize::TaskName(comparison.id.task)},
                                 {"horizon_steps", comparison.id.horizon_steps},
-                                {"id", EvalResultToJson(comparison.id)},
-                                {"ood", EvalResultToJson(comparison.ood)},
+                                {"id", EvalResultToJson(comparison.id, source.sandbox)},
+                                {"ood", EvalResultToJson(comparison.ood, source.sandbox)},
                                 {"delta", delta}};
 }
 
@@ -347,6 +411,15 @@ std::string RenderJunit(const std::vector<FailIfOutcome>& outcomes,
       "</testsuite>\n</testsuites>\n");
 }
 
+std::string RenderJunitError(const std::string& message) {
+  const std::string escaped = XmlEscape(message);
+  return absl::StrCat(
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n<testsuite name=\"trajbench "
+      "eval\" tests=\"1\" failures=\"0\" errors=\"1\">\n  <testcase classname=\"trajbench "
+      "eval.run\" name=\"evaluation\">\n    <error message=\"",
+      escaped, "\">", escaped, "</error>\n  </testcase>\n</testsuite>\n</testsuites>\n");
+}
+
 std::string PerSceneJsonLines(const std::vector<LabelledResult>& results) {
   std::string lines;
   for (const LabelledResult& labelled : results) {
@@ -361,16 +434,23 @@ std::string PerSceneJsonLines(const std::vector<LabelledResult>& results) {
       if (!labelled.label.empty()) line["data"] = labelled.label;
       nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
       if (const auto row = result.per_scene.rows().find(id); row != result.per_scene.rows().end()) {
-        for (const auto& [key, value] : row->second.values) metrics[key] = Number(value.value());
+        for (const auto& [key, value] : row->second.values) {
+          metrics[key] = {{"value", Number(value.value())},
+                          {"sum", Number(value.sum)},
+                          {"weight", Number(value.weight)}};
+        }
       }
       line["metrics"] = metrics;
       const auto ms = result.predict_ms.find(id);
       line["predict_ms"] = ms != result.predict_ms.end() ? Number(ms->second) : nullptr;
       const auto failure = failed.find(id);
-      line["failed"] = failure != failed.end();
-      line["reason"] =
-          failure != failed.end() ? nlohmann::ordered_json(failure->second->reason) : nullptr;
-      absl::StrAppend(&lines, line.dump(), "\n");
+      const bool is_failed = failure != failed.end();
+      line["failed"] = is_failed;
+      line["code"] = is_failed
+                         ? nlohmann::ordered_json(absl::StatusCodeToString(failure->second->code))
+                         : nullptr;
+      line["reason"] = is_failed ? nlohmann::ordered_json(failure->second->reason) : nullptr;
+      absl::StrAppend(&lines, DumpJson(line), "\n");
     }
   }
   return lines;

@@ -3,14 +3,17 @@
 // --fail-if thresholds, and writing a report atomically.
 //
 // JSON, one cache: {"plugin": {...}, "data": {...}, "task", "horizon_steps", "subset", "seed",
-// "failure_policy", "postprocess", "realism_config", "scenes", "failed_scenes",
-// "failures": [{"scene_id", "reason"}], "metrics": {name: value}, "ci95": {name: [lo, hi]},
+// "failure_policy", "max_failures" (null: unlimited), "sandbox": {"isolation", "deadline_ms",
+// "memory_limit_mb", "max_restarts"} (null when the plugin host is not known), "postprocess",
+// "realism_config", "scenes", "failed_scenes", "failures": [{"scene_id", "code" (the status code
+// name, e.g. "ABORTED"), "reason"}], "metrics": {name: value}, "ci95": {name: [lo, hi]},
 // "timing": {"predict_ms_p50", "predict_ms_p95", "wall_seconds"}}. Two caches: {"plugin", "task",
 // "horizon_steps", "id": <the one-cache document without "plugin">, "ood": <same>,
 // "delta": {name: {"id", "ood", "absolute", "relative_percent" (null when id == 0)}}}.
 // "plugin" = {"name", "version", "parameter_count", "tasks": [...], "num_modes", "thread_safe",
 // "isolation", "library", "config"} ("config" is the plugin config as JSON, or the string as given
-// when it is not JSON). Keys keep the order above; non-finite numbers are written as null.
+// when it is not JSON). Keys keep the order above; non-finite numbers are written as null. Text
+// is the plugin's own and may not be UTF-8: DumpJson replaces invalid sequences with U+FFFD.
 //
 // --fail-if EXPR: `[id.|ood.|delta.]METRIC(>|>=|<|<=)NUMBER`, e.g. "minFDE6>1.2" or
 // "delta.minADE6>=0.5". The check fails (is "crossed") when the value compares true against the
@@ -21,7 +24,9 @@
 #ifndef TRAJBENCH_CLIENTS_CLI_EVAL_REPORT_H_
 #define TRAJBENCH_CLIENTS_CLI_EVAL_REPORT_H_
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,16 +37,29 @@
 
 namespace trajbench::cli {
 
+// The limits the plugin host ran the plugin under.
+struct SandboxLimits {
+  std::string isolation;  // "process" | "inprocess"
+  int64_t deadline_ms = 0;
+  int64_t memory_limit_mb = 0;
+  int64_t max_restarts = 0;
+};
+
 // How the plugin was opened (what PredictorInfo does not say).
 struct PluginSource {
   std::string library;
   std::string config_json = "{}";
+  std::optional<SandboxLimits> sandbox = std::nullopt;  // none: not known (JSON null)
 };
+
+// `json` serialised (indent < 0: one line) with invalid UTF-8 replaced by U+FFFD, never throwing.
+std::string DumpJson(const nlohmann::ordered_json& json, int indent = -1);
 
 nlohmann::ordered_json PluginToJson(const predictor::PredictorInfo& info,
                                     const PluginSource& source);
 // The one-cache document without "plugin".
-nlohmann::ordered_json EvalResultToJson(const eval::EvalResult& result);
+nlohmann::ordered_json EvalResultToJson(const eval::EvalResult& result,
+                                        const std::optional<SandboxLimits>& sandbox);
 nlohmann::ordered_json EvalReportToJson(const eval::EvalResult& result, const PluginSource& source);
 nlohmann::ordered_json EvalComparisonToJson(const eval::EvalComparison& comparison,
                                             const PluginSource& source);
@@ -79,7 +97,9 @@ std::vector<FailIfOutcome> CheckFailIf(const std::vector<FailIf>& checks,
 
 // A JUnit document: testsuite "trajbench eval" with one testcase per outcome (a <failure> when
 // crossed), one per failed scene of each labelled result (a <failure> with the reason), or one
-// passing "failed scenes" testcase per result without any. Text is XML-escaped.
+// passing "failed scenes" testcase per result without any. Text is XML-escaped: the five special
+// characters as entities, control characters XML 1.0 cannot hold dropped, invalid UTF-8 replaced
+// by U+FFFD.
 struct LabelledResult {
   std::string label;  // "" (one cache), "id", "ood"
   const eval::EvalResult* result;
@@ -87,9 +107,14 @@ struct LabelledResult {
 std::string RenderJunit(const std::vector<FailIfOutcome>& outcomes,
                         const std::vector<LabelledResult>& results);
 
+// The JUnit document of a run that stopped with `message`: one testcase "evaluation" with an
+// <error> carrying the message (escaped as above).
+std::string RenderJunitError(const std::string& message);
+
 // One JSON object per line for every predicted scene, in scene-id order: {"scene_id", ["data":
-// label when not empty], "metrics": {name: value}, "predict_ms" (null when Predict was not
-// called), "failed", "reason" (null unless failed)}.
+// label when not empty], "metrics": {name: {"value", "sum", "weight"}} (sum and weight let pooled
+// rates be re-aggregated), "predict_ms" (null when Predict was not called), "failed", "code" and
+// "reason" (null unless failed)}.
 std::string PerSceneJsonLines(const std::vector<LabelledResult>& results);
 
 // Writes `contents` to `path` + ".tmp" and renames it to `path`; the error names the file.

@@ -57,16 +57,26 @@ void ProgressBar::Update(int64_t done) {
 
 void ProgressBar::Update(int64_t done, int64_t failed) {
   std::lock_guard<std::mutex> lock(mutex_);
-  failed_ = failed;
+  failed_ = std::max(failed_, failed);
   UpdateLocked(done);
 }
 
 void ProgressBar::UpdateLocked(int64_t done) {
-  done_ = done;
+  done_ = std::max(done_, done);
   const auto now = std::chrono::steady_clock::now();
   if (now - last_draw_ < kRedrawInterval) return;
   last_draw_ = now;
   Draw(false);
+}
+
+int64_t ProgressBar::done() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return done_;
+}
+
+int64_t ProgressBar::failed() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return failed_;
 }
 
 void ProgressBar::Print(const std::string& line) {

@@ -1,6 +1,7 @@
 // A one-line progress bar on stderr for long commands (synth, import). It draws only when stderr
 // is a terminal, so that logs and pipes stay clean; Update() is cheap and thread-safe and redraws
-// at most ten times a second.
+// at most ten times a second. The counts never go backwards: Update keeps the largest done and
+// failed counts it was given, so reports that arrive out of order from worker threads are harmless.
 #ifndef TRAJBENCH_CLIENTS_CLI_PROGRESS_BAR_H_
 #define TRAJBENCH_CLIENTS_CLI_PROGRESS_BAR_H_
 
@@ -21,10 +22,13 @@ class ProgressBar {
   ProgressBar& operator=(const ProgressBar&) = delete;
 
   void SetTotal(int64_t total);
-  // Records that `done` items are finished.
+  // Records that `done` items are finished (a smaller count than one seen before is ignored).
   void Update(int64_t done);
   // Records that `done` items are finished, `failed` of them failed (shown when > 0).
   void Update(int64_t done, int64_t failed);
+  // The largest counts recorded so far.
+  int64_t done();
+  int64_t failed();
   // Writes `line` (and a newline) to stderr above the bar, whether or not the bar is drawn.
   void Print(const std::string& line);
   // Draws the final state and ends the line (also done by the destructor).

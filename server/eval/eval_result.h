@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,6 +33,7 @@ struct EvalResult {
   homogenize::Task task = homogenize::Task::kMarginal;
   int horizon_steps = 0;
   FailurePolicy policy = FailurePolicy::kFail;
+  std::optional<int64_t> max_failures;  // kCountFailed: the allowed failed scenes; none: unlimited
   SubsetKind subset = SubsetKind::kAll;
   uint64_t seed = 0;
   bool stationary_postprocess = true;
@@ -50,7 +52,8 @@ struct EvalResult {
 };
 
 // An in-distribution and an out-of-distribution run of one predictor, and the change of every
-// metric both aggregates have (RobustnessDeltas of the per-scene aggregates).
+// metric both aggregates have (RobustnessDeltas of the per-scene aggregates, plus failed_fraction
+// from the two runs' metrics).
 struct EvalComparison {
   EvalResult id;
   EvalResult ood;

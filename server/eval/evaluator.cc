@@ -1,7 +1,6 @@
 #include "server/eval/evaluator.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -104,7 +103,7 @@ struct RunState {
   metrics::MetricAccumulator accumulator;
   std::vector<SceneFailure> failures;
   std::map<std::string, double> predict_ms;
-  std::atomic<int64_t> done{0};
+  int64_t done = 0;  // scenes finished, scored or failed
 };
 
 }  // namespace
@@ -140,6 +139,7 @@ absl::StatusOr<EvalResult> Evaluate(const std::string& cache_path, predictor::Pr
   result.policy = options.policy;
   result.subset = options.subset;
   result.seed = options.seed;
+  result.max_failures = options.max_failures;
   result.stationary_postprocess = options.stationary_postprocess;
   TRAJBENCH_ASSIGN_OR_RETURN(const metrics::RealismConfig realism,
                              metrics::RealismConfigByName(options.realism_config));
@@ -155,14 +155,13 @@ absl::StatusOr<EvalResult> Evaluate(const std::string& cache_path, predictor::Pr
   scoring.realism = &realism;
   const RequestCounts counts{options.num_modes, options.num_rollouts, options.seed};
   RunState state;
+  // Counts and reports under the lock, so that successive calls never go backwards.
   const auto report_progress = [&] {
-    if (!options.progress) return;
-    int64_t failed = 0;
-    {
-      std::lock_guard<std::mutex> lock(state.mutex);
-      failed = static_cast<int64_t>(state.failures.size());
+    std::lock_guard<std::mutex> lock(state.mutex);
+    ++state.done;
+    if (options.progress) {
+      options.progress(state.done, static_cast<int64_t>(state.failures.size()), result.scenes);
     }
-    options.progress(++state.done, failed, result.scenes);
   };
   // A scene that failed: the run's error, or OK once recorded under kCountFailed.
   const auto fail_scene = [&](const std::string& scene_id, const absl::Status& status) {
@@ -203,12 +202,13 @@ absl::StatusOr<EvalResult> Evaluate(const std::string& cache_path, predictor::Pr
     absl::StatusOr<metrics::SceneMetrics> row =
         prediction.ok() ? ScoreScenePrediction(scene, *std::move(prediction), scoring)
                         : absl::StatusOr<metrics::SceneMetrics>(prediction.status());
-    if (!row.ok()) {
-      TRAJBENCH_RETURN_IF_ERROR(fail_scene(scene_id, row.status()));
-    } else {
+    // A row the accumulator refuses (e.g. errors that overflow to inf) is a scene failure too.
+    absl::Status scored = row.status();
+    if (scored.ok()) {
       std::lock_guard<std::mutex> lock(state.mutex);
-      TRAJBENCH_RETURN_IF_ERROR(state.accumulator.Add(*row));
+      scored = state.accumulator.Add(*row);
     }
+    if (!scored.ok()) TRAJBENCH_RETURN_IF_ERROR(fail_scene(scene_id, scored));
     report_progress();
     return absl::OkStatus();
   };
@@ -252,6 +252,15 @@ absl::StatusOr<EvalResult> Evaluate(const std::string& cache_path, predictor::Pr
 EvalComparison CompareRuns(EvalResult id, EvalResult ood) {
   EvalComparison comparison;
   comparison.delta = metrics::RobustnessDeltas(id.per_scene.Aggregate(), ood.per_scene.Aggregate());
+  // failed_fraction is a run value, not a per-scene one: its delta comes from the run metrics.
+  const auto failed_fraction = [](const EvalResult& run) {
+    metrics::MetricAggregate aggregate;
+    if (const auto it = run.metrics.find("failed_fraction"); it != run.metrics.end()) {
+      aggregate.values["failed_fraction"].value = it->second;
+    }
+    return aggregate;
+  };
+  comparison.delta.merge(metrics::RobustnessDeltas(failed_fraction(id), failed_fraction(ood)));
   comparison.id = std::move(id);
   comparison.ood = std::move(ood);
   return comparison;

@@ -12,11 +12,13 @@
 //   the subset is predicted.
 // - Per scene, on options.threads workers fed in cache order through a bounded queue: read, cut,
 //   BuildPredictRequest, predictor.Predict(scene.input, request) timed with the steady clock,
-//   ScoreScenePrediction. A failure of the request, the prediction or its scoring is a scene
-//   failure: kFail stops the run with it; kCountFailed records it (SceneFailure) and goes on,
-//   stopping with Aborted once more than options.max_failures scenes failed; kUnavailable from
-//   the predictor always stops. A stopping error keeps its code and its message starts with
-//   "scene '<id>': ". Reading errors of the cache always stop.
+//   ScoreScenePrediction, the row added to the accumulator. A failure of the request, the
+//   prediction, its scoring or the accumulator (a row it refuses, e.g. a finite prediction whose
+//   errors overflow to inf) is a scene failure: kFail stops the run with it; kCountFailed records
+//   it (SceneFailure) and goes on, stopping with Aborted once more than options.max_failures scenes
+//   failed; kUnavailable from the predictor always stops. A stopping error keeps its code and its
+//   message starts with "scene '<id>': ". Reading errors of the cache always stop. options.progress
+//   is called once per finished scene, serialised, with counts that never decrease.
 // - The rows are aggregated with their seeded bootstrap intervals (aggregate_metrics.h);
 //   FailedPrecondition when no scene was scored. Rows are ordered by scene id, so the values do
 //   not depend on the thread count.
@@ -38,7 +40,8 @@ namespace trajbench::eval {
 absl::StatusOr<EvalResult> Evaluate(const std::string& cache_path, predictor::Predictor& predictor,
                                     const EvalOptions& options);
 
-// RobustnessDeltas of the two runs' per-scene aggregates.
+// RobustnessDeltas of the two runs' per-scene aggregates, plus the delta of their failed_fraction
+// (a run value, taken from id.metrics and ood.metrics).
 EvalComparison CompareRuns(EvalResult id, EvalResult ood);
 
 absl::StatusOr<EvalComparison> EvaluateIdOod(const std::string& id_cache_path,

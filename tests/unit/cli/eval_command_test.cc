@@ -79,6 +79,28 @@ TEST_F(EvalCommandTest, PrintsTheJsonReport) {
   EXPECT_EQ(json.at("postprocess"), true);
   EXPECT_NEAR(json.at("metrics").at("minFDE6").get<double>(), 3.0, 1e-12);
   EXPECT_NEAR(json.at("metrics").at("MR6").get<double>(), 1.0, 1e-12);
+  // The request's host limits (EvalRequest defaults) and an unlimited max_failures.
+  EXPECT_TRUE(json.at("max_failures").is_null());
+  EXPECT_EQ(json.at("sandbox").at("isolation"), "process");
+  EXPECT_EQ(json.at("sandbox").at("deadline_ms"), 10000);
+  EXPECT_EQ(json.at("sandbox").at("memory_limit_mb"), 8192);
+  EXPECT_EQ(json.at("sandbox").at("max_restarts"), 16);
+}
+
+TEST_F(EvalCommandTest, ReportRecordsMaxFailuresAndLimits) {
+  request_.on_failure = "count";
+  request_.max_failures = 2;
+  request_.deadline_ms = 500;
+  request_.memory_limit_mb = 256;
+  request_.max_restarts = 1;
+  request_.isolation = "inprocess";
+  ASSERT_EQ(Run(request_, *predictor_), kEvalExitOk) << err_.str();
+  const nlohmann::json json = nlohmann::json::parse(out_.str());
+  EXPECT_EQ(json.at("max_failures"), 2);
+  EXPECT_EQ(json.at("sandbox"), nlohmann::json({{"isolation", "inprocess"},
+                                                {"deadline_ms", 500},
+                                                {"memory_limit_mb", 256},
+                                                {"max_restarts", 1}}));
 }
 
 TEST_F(EvalCommandTest, ThresholdCrossedExitsOneAfterTheReport) {
@@ -127,6 +149,53 @@ TEST_F(EvalCommandTest, FailedEvaluationExitsThree) {
   EXPECT_EQ(nlohmann::json::parse(out_.str()).at("failed_scenes"), 1);
 }
 
+// A failed run with --format junit still writes a report: one errored testcase with the error.
+TEST_F(EvalCommandTest, FailedEvaluationWritesAJunitError) {
+  ShiftingPredictor crashing(
+      id_scenes_, [](const std::string&, int) { return 0.0; },
+      {{"a2-1", absl::AbortedError("worker killed by signal 11 (SIGSEGV)")}});
+  request_.format = "junit";
+  EXPECT_EQ(Run(request_, crashing), kEvalExitFailed);
+  EXPECT_THAT(err_.str(), HasSubstr("scene 'a2-1': worker killed"));
+  EXPECT_THAT(out_.str(), HasSubstr("errors=\"1\""));
+  EXPECT_THAT(out_.str(),
+              HasSubstr("<error message=\"scene &apos;a2-1&apos;: worker killed by signal 11 "
+                        "(SIGSEGV)\">"));
+  request_.out = TempPath("eval_failed.xml");
+  EXPECT_EQ(Run(request_, crashing), kEvalExitFailed);
+  EXPECT_TRUE(out_.str().empty());
+  EXPECT_THAT(ReadFile(request_.out), HasSubstr("errors=\"1\""));
+  std::remove(request_.out.c_str());
+}
+
+// A failure reason that is not UTF-8 ("\xff") or holds a control character ("\x01") from the
+// plugin: the JSON report and the per-scene lines parse, the JUnit report is valid UTF-8.
+TEST_F(EvalCommandTest, PluginBytesDoNotBreakTheReports) {
+  ShiftingPredictor odd(id_scenes_, [](const std::string&, int) { return 0.0; },
+                        {{"a2-0", absl::InternalError("bad \xff byte")},
+                         {"a2-1", absl::InternalError("bell \x01 here")}});
+  request_.on_failure = "count";
+  request_.per_scene = TempPath("eval_odd_scenes.jsonl");
+  ASSERT_EQ(Run(request_, odd), kEvalExitOk) << err_.str();
+  const nlohmann::json json = nlohmann::json::parse(out_.str());
+  ASSERT_EQ(json.at("failures").size(), 2u);
+  EXPECT_EQ(json.at("failures")[0].at("code"), "INTERNAL");
+  EXPECT_EQ(json.at("failures")[0].at("reason"), "scene 'a2-0': bad \xEF\xBF\xBD byte");
+  std::istringstream lines(ReadFile(request_.per_scene));
+  int count = 0;
+  for (std::string line; std::getline(lines, line); ++count) {
+    EXPECT_NO_THROW(nlohmann::json::parse(line)) << line;
+  }
+  EXPECT_EQ(count, 3);
+  std::remove(request_.per_scene.c_str());
+  request_.per_scene.clear();
+  request_.format = "junit";
+  ASSERT_EQ(Run(request_, odd), kEvalExitOk) << err_.str();
+  EXPECT_EQ(out_.str().find('\xff'), std::string::npos);
+  EXPECT_EQ(out_.str().find('\x01'), std::string::npos);
+  EXPECT_NO_THROW(nlohmann::json(out_.str()).dump());
+}
+
 TEST_F(EvalCommandTest, WritesOutAndPerSceneFiles) {
   request_.out = TempPath("eval_report.json");
   request_.per_scene = TempPath("eval_scenes.jsonl");
@@ -140,7 +209,8 @@ TEST_F(EvalCommandTest, WritesOutAndPerSceneFiles) {
   for (std::string line; std::getline(lines, line); ++count) {
     const nlohmann::json row = nlohmann::json::parse(line);
     EXPECT_EQ(row.at("scene_id"), absl::StrCat("a2-", count));
-    EXPECT_NEAR(row.at("metrics").at("minFDE6").get<double>(), 3.0, 1e-12);
+    EXPECT_NEAR(row.at("metrics").at("minFDE6").at("value").get<double>(), 3.0, 1e-12);
+    EXPECT_EQ(row.at("metrics").at("minFDE6").at("weight"), 1.0);  // a per-scene mean
     EXPECT_EQ(row.at("failed"), false);
   }
   EXPECT_EQ(count, 3);

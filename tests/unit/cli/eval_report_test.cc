@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -93,13 +94,88 @@ TEST(EvalReportJsonTest, OneCacheDocument) {
   EXPECT_EQ(json.at("failed_scenes"), 1);
   ASSERT_EQ(json.at("failures").size(), 1u);
   EXPECT_EQ(json.at("failures")[0].at("scene_id"), kOddScene);
+  EXPECT_EQ(json.at("failures")[0].at("code"), "ABORTED");
   EXPECT_EQ(json.at("failures")[0].at("reason"), "worker killed by signal 11 (SIGSEGV)");
+  EXPECT_TRUE(json.at("max_failures").is_null());  // unlimited
+  EXPECT_TRUE(json.at("sandbox").is_null());       // no host limits given
   EXPECT_EQ(json.at("metrics").at("minFDE6"), 1.5);
   EXPECT_EQ(json.at("metrics").at("MR6"), 0.25);
   EXPECT_EQ(json.at("ci95").at("minFDE6"), nlohmann::ordered_json({1.25, 1.75}));
   EXPECT_EQ(json.at("timing").at("predict_ms_p50"), 3.0);
   EXPECT_EQ(json.at("timing").at("predict_ms_p95"), 12.5);
   EXPECT_EQ(json.at("timing").at("wall_seconds"), 2.0);
+}
+
+TEST(EvalReportJsonTest, MaxFailuresAndSandboxNextToThePolicy) {
+  eval::EvalResult result = HandBuiltResult();
+  result.max_failures = 4;
+  const nlohmann::ordered_json json =
+      EvalReportToJson(result, PluginSource{"x.so", "{}", SandboxLimits{"process", 2500, 1024, 3}});
+  EXPECT_EQ(json.at("max_failures"), 4);
+  const nlohmann::ordered_json& sandbox = json.at("sandbox");
+  EXPECT_EQ(sandbox.at("isolation"), "process");
+  EXPECT_EQ(sandbox.at("deadline_ms"), 2500);
+  EXPECT_EQ(sandbox.at("memory_limit_mb"), 1024);
+  EXPECT_EQ(sandbox.at("max_restarts"), 3);
+  // Keys follow the documented order: failure_policy, max_failures, sandbox.
+  std::vector<std::string> keys;
+  for (const auto& item : json.items()) keys.push_back(item.key());
+  const auto at = std::find(keys.begin(), keys.end(), "failure_policy");
+  ASSERT_NE(at, keys.end());
+  ASSERT_LT(at + 2, keys.end());
+  EXPECT_EQ(*(at + 1), "max_failures");
+  EXPECT_EQ(*(at + 2), "sandbox");
+}
+
+// The plugin's strings may hold any bytes: "\xff" is not UTF-8, "\x01" is a control character
+// XML 1.0 cannot hold. The JSON still serialises (and parses) and the JUnit document is UTF-8
+// with neither byte.
+TEST(EvalReportTextTest, InvalidUtf8AndControlCharactersAreSafe) {
+  eval::EvalResult result = HandBuiltResult();
+  result.predictor.name = "cv\xff";
+  result.failures = {{"s2", "bad \xff byte", absl::StatusCode::kInternal},
+                     {"s3", "bell \x01 here", absl::StatusCode::kInternal}};
+  const std::string json = DumpJson(EvalReportToJson(result, PluginSource{"x.so"}), 2);
+  const nlohmann::json parsed = nlohmann::json::parse(json);
+  EXPECT_EQ(parsed.at("plugin").at("name"), "cv\xEF\xBF\xBD");  // U+FFFD in UTF-8
+  EXPECT_EQ(parsed.at("failures")[0].at("reason"), "bad \xEF\xBF\xBD byte");
+  EXPECT_EQ(parsed.at("failures")[1].at("reason"), "bell \x01 here");  // JSON escapes it
+  std::istringstream lines(PerSceneJsonLines({{"", &result}}));
+  int count = 0;
+  for (std::string line; std::getline(lines, line); ++count) {
+    EXPECT_NO_THROW(nlohmann::json::parse(line)) << line;
+  }
+  EXPECT_EQ(count, 3);  // s1 scored, s2 and s3 failed
+  const std::string xml = RenderJunit({}, {{"", &result}});
+  EXPECT_THAT(xml, HasSubstr("bad \xEF\xBF\xBD byte"));
+  EXPECT_THAT(xml, HasSubstr("bell  here"));  // the control character dropped
+  EXPECT_EQ(xml.find('\xff'), std::string::npos);
+  EXPECT_EQ(xml.find('\x01'), std::string::npos);
+  // The strict serialiser throws on invalid UTF-8: the document is valid UTF-8.
+  EXPECT_NO_THROW(nlohmann::json(xml).dump());
+}
+
+// Truncated, overlong and surrogate sequences are replaced byte by byte; valid multi-byte text
+// ("é" = C3 A9, "€" = E2 82 AC) is kept.
+TEST(EvalReportTextTest, JunitKeepsValidUtf8AndReplacesMalformedSequences) {
+  eval::EvalResult result = HandBuiltResult();
+  result.failures = {
+      {"s2", "\xC3\xA9 \xE2\x82\xAC \xC0\xAF \xED\xA0\x80 \xE2\x82", absl::StatusCode::kInternal}};
+  const std::string xml = RenderJunit({}, {{"", &result}});
+  const std::string fffd = "\xEF\xBF\xBD";
+  // C0 AF: 2 bytes replaced; ED A0 80: 3 bytes; the truncated E2 82: 2 bytes.
+  EXPECT_THAT(xml, HasSubstr(absl::StrCat("\xC3\xA9 \xE2\x82\xAC ", fffd, fffd, " ", fffd, fffd,
+                                          fffd, " ", fffd, fffd, "\"")));
+  EXPECT_NO_THROW(nlohmann::json(xml).dump());
+}
+
+TEST(JunitTest, RunErrorIsOneErroredTestcase) {
+  const std::string xml = RenderJunitError("scene 'a<1': worker \xff killed");
+  EXPECT_THAT(xml, HasSubstr("tests=\"1\" failures=\"0\" errors=\"1\""));
+  EXPECT_THAT(
+      xml, HasSubstr("<error message=\"scene &apos;a&lt;1&apos;: worker \xEF\xBF\xBD killed\">"));
+  EXPECT_THAT(xml, HasSubstr("</error>\n  </testcase>"));
+  EXPECT_NO_THROW(nlohmann::json(xml).dump());
 }
 
 TEST(EvalReportJsonTest, ConfigThatIsNotJsonStaysAString) {
@@ -256,20 +332,32 @@ TEST(JunitTest, WellFormedAndEscaped) {
   }
 }
 
+// A per-scene mean (weight 1) and a pooled rate (1 miss of 4 actors) keep their sum and weight.
 TEST(PerSceneTest, OneLinePerPredictedScene) {
-  const eval::EvalResult result = HandBuiltResult();
+  eval::EvalResult result = HandBuiltResult();
+  result.per_scene = metrics::MetricAccumulator();
+  metrics::SceneMetrics row;
+  row.scene_id = "s1";
+  row.Set("minFDE6", 1.5);
+  row.SetRatio("actorMR6", 1.0, 4.0);
+  ASSERT_TRUE(result.per_scene.Add(row).ok());
   std::istringstream lines(PerSceneJsonLines({{"", &result}}));
   std::vector<nlohmann::ordered_json> rows;
   for (std::string line; std::getline(lines, line);)
     rows.push_back(nlohmann::ordered_json::parse(line));
   ASSERT_EQ(rows.size(), 2u);  // scene-id order: "s1" < "s<&\"2" ('1' < '<')
   EXPECT_EQ(rows[0].at("scene_id"), "s1");
-  EXPECT_EQ(rows[0].at("metrics").at("minFDE6"), 1.5);
+  EXPECT_EQ(rows[0].at("metrics").at("minFDE6"),
+            nlohmann::ordered_json({{"value", 1.5}, {"sum", 1.5}, {"weight", 1.0}}));
+  EXPECT_EQ(rows[0].at("metrics").at("actorMR6"),
+            nlohmann::ordered_json({{"value", 0.25}, {"sum", 1.0}, {"weight", 4.0}}));
   EXPECT_EQ(rows[0].at("predict_ms"), 12.5);
   EXPECT_EQ(rows[0].at("failed"), false);
+  EXPECT_TRUE(rows[0].at("code").is_null());
   EXPECT_TRUE(rows[0].at("reason").is_null());
   EXPECT_EQ(rows[1].at("scene_id"), kOddScene);
   EXPECT_EQ(rows[1].at("failed"), true);
+  EXPECT_EQ(rows[1].at("code"), "ABORTED");
   EXPECT_EQ(rows[1].at("reason"), "worker killed by signal 11 (SIGSEGV)");
   EXPECT_TRUE(rows[1].at("metrics").empty());
 }

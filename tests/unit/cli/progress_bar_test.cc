@@ -31,5 +31,19 @@ TEST(ProgressLineTest, FailuresFollowTheEta) {
             "eval a2_val [##......] 20/80  5.0/s  ETA 12s");
 }
 
+// Reports arriving out of order (worker threads) never move the counts back.
+TEST(ProgressBarTest, CountsNeverGoBackwards) {
+  ProgressBar bar("eval", 10);
+  bar.Update(5, 1);
+  bar.Update(3, 0);  // an older report
+  EXPECT_EQ(bar.done(), 5);
+  EXPECT_EQ(bar.failed(), 1);
+  bar.Update(7, 2);
+  EXPECT_EQ(bar.done(), 7);
+  EXPECT_EQ(bar.failed(), 2);
+  bar.Update(6);
+  EXPECT_EQ(bar.done(), 7);
+}
+
 }  // namespace
 }  // namespace trajbench::cli

@@ -3,7 +3,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <atomic>
 #include <cstdio>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -303,6 +307,164 @@ TEST(SceneRequestTest, SimAgentsRequestAndSeed) {
   EXPECT_EQ(request->num_modes, 32);
   EXPECT_EQ(SceneIdHash("a"), 0xaf63dc4c8601ec8cULL);
   EXPECT_EQ(request->seed, 0xaf63dc4c8601ec8dULL);
+}
+
+// ShiftingPredictor that counts its Predict calls.
+class CountingPredictor : public ShiftingPredictor {
+ public:
+  using ShiftingPredictor::ShiftingPredictor;
+  absl::StatusOr<metrics::Prediction> Predict(const scene::SceneInput& input,
+                                              const predictor::PredictRequest& request) override {
+    ++calls;
+    return ShiftingPredictor::Predict(input, request);
+  }
+  std::atomic<int> calls{0};
+};
+
+// 1e200 m sideways is finite, but its squared displacement overflows to inf, which the
+// accumulator refuses: a scene failure, not an aborted run.
+ShiftingPredictor::Offset HugeOn(const std::string& scene_id) {
+  return [scene_id](const std::string& id, int) { return id == scene_id ? 1e200 : 3.0; };
+}
+
+TEST_F(EvaluatorTest, RowTheAccumulatorRefusesIsCountedAsFailed) {
+  ShiftingPredictor huge(scenes_, HugeOn("scene-1"));
+  EvalOptions options;
+  options.policy = FailurePolicy::kCountFailed;
+  absl::StatusOr<EvalResult> result = Evaluate(path_, huge, options);
+  ASSERT_TRUE(result.ok()) << result.status();
+  EXPECT_EQ(result->failed_scenes, 1);
+  ASSERT_EQ(result->failures.size(), 1u);
+  EXPECT_EQ(result->failures[0].scene_id, "scene-1");
+  EXPECT_THAT(result->failures[0].reason, HasSubstr("scene 'scene-1'"));
+  EXPECT_THAT(result->failures[0].reason, HasSubstr("is not finite"));  // the accumulator's refusal
+  // The other three are scored, 3 m off each.
+  EXPECT_EQ(result->per_scene.size(), 3);
+  EXPECT_FALSE(result->per_scene.Contains("scene-1"));
+  EXPECT_NEAR(result->metrics.at("minFDE6"), 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(result->metrics.at("failed_fraction"), 0.25);  // 1 of 4
+}
+
+TEST_F(EvaluatorTest, RowTheAccumulatorRefusesStopsUnderFailPolicy) {
+  ShiftingPredictor huge(scenes_, HugeOn("scene-2"));
+  const absl::Status status = Evaluate(path_, huge, EvalOptions{}).status();
+  EXPECT_FALSE(status.ok());
+  EXPECT_THAT(std::string(status.message()), ::testing::StartsWith("scene 'scene-2'"));
+  EXPECT_THAT(std::string(status.message()), HasSubstr("is not finite"));
+}
+
+// Every scene is predicted once: one time per call, p50 <= p95, and a call takes some time.
+TEST_F(EvaluatorTest, PredictTimesArePercentilesOfTheCalls) {
+  CountingPredictor counting(scenes_, Constant(0.0));
+  absl::StatusOr<EvalResult> result = Evaluate(path_, counting, EvalOptions{});
+  ASSERT_TRUE(result.ok()) << result.status();
+  EXPECT_EQ(counting.calls.load(), 4);
+  EXPECT_EQ(result->predict_ms.size(), 4u);
+  EXPECT_GT(result->predict_ms_p50, 0.0);
+  EXPECT_LE(result->predict_ms_p50, result->predict_ms_p95);
+  double slowest = 0.0;
+  for (const auto& [id, ms] : result->predict_ms) slowest = std::max(slowest, ms);
+  EXPECT_EQ(result->predict_ms_p95, slowest);  // nearest rank ceil(0.95 * 4) = 4: the largest
+}
+
+// 4 scenes on 2 threads, 1 failing: one call per scene, counts never decrease, the last call is
+// (4 done, 1 failed, 4 total).
+TEST_F(EvaluatorTest, ProgressCountsAreMonotoneAndEndAtTheTotals) {
+  ShiftingPredictor failing(scenes_, Constant(0.0),
+                            {{"scene-2", absl::InternalError("model error")}});
+  std::mutex mutex;
+  std::vector<std::array<int64_t, 3>> calls;
+  EvalOptions options;
+  options.threads = 2;
+  options.policy = FailurePolicy::kCountFailed;
+  options.progress = [&](int64_t done, int64_t failed, int64_t total) {
+    std::lock_guard<std::mutex> lock(mutex);
+    calls.push_back({done, failed, total});
+  };
+  ASSERT_TRUE(Evaluate(path_, failing, options).ok());
+  ASSERT_EQ(calls.size(), 4u);
+  for (size_t i = 1; i < calls.size(); ++i) {
+    EXPECT_GE(calls[i][0], calls[i - 1][0]);
+    EXPECT_GE(calls[i][1], calls[i - 1][1]);
+  }
+  EXPECT_EQ(calls.back(), (std::array<int64_t, 3>{4, 1, 4}));
+}
+
+// ID: 1 of 3 scenes fails (failed_fraction 1/3); OoD: none (0). Delta -1/3, relative -100 %.
+TEST(EvaluatorIdOodTest, FailedFractionHasADelta) {
+  const std::vector<scene::Scene> id_scenes = Scenes("id-", 3);
+  const std::vector<scene::Scene> ood_scenes = Scenes("ood-", 3);
+  std::vector<scene::Scene> all = id_scenes;
+  all.insert(all.end(), ood_scenes.begin(), ood_scenes.end());
+  const std::string id_path =
+      WriteCache(TempPath("eval_ff_id.tbscache"), homogenize::Task::kMarginal, id_scenes);
+  const std::string ood_path =
+      WriteCache(TempPath("eval_ff_ood.tbscache"), homogenize::Task::kMarginal, ood_scenes);
+  ShiftingPredictor predictor(all, Constant(1.0), {{"id-1", absl::InternalError("model error")}});
+  EvalOptions options;
+  options.policy = FailurePolicy::kCountFailed;
+  absl::StatusOr<EvalComparison> comparison = EvaluateIdOod(id_path, ood_path, predictor, options);
+  ASSERT_TRUE(comparison.ok()) << comparison.status();
+  const metrics::RobustnessDelta& delta = comparison->delta.at("failed_fraction");
+  EXPECT_DOUBLE_EQ(delta.id_value, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(delta.ood_value, 0.0);
+  EXPECT_DOUBLE_EQ(delta.absolute, -1.0 / 3.0);
+  ASSERT_TRUE(delta.relative_percent.has_value());
+  EXPECT_NEAR(*delta.relative_percent, -100.0, 1e-9);
+  std::remove(id_path.c_str());
+  std::remove(ood_path.c_str());
+}
+
+// Joint scenes of 1 and 3 agents. A scene predicted 3 m off misses every agent (> 2 m), one
+// predicted exactly misses none. ID: the 1-agent scene off -> actorMR6 = 1 / (1 + 3) = 0.25
+// pooled (the per-scene mean would be (1 + 0) / 2 = 0.5). OoD: the 3-agent scene off -> 3 / 4 =
+// 0.75 (mean again 0.5). Pooled delta 0.75 - 0.25 = 0.5, relative 200 %; a per-scene mean would
+// give 0.
+TEST(EvaluatorIdOodTest, PooledMetricDeltaWeighsByAgents) {
+  const std::vector<scene::Scene> id_scenes = {StraightScene("id-small", 0.0, 1),
+                                               StraightScene("id-large", 20.0, 3)};
+  const std::vector<scene::Scene> ood_scenes = {StraightScene("ood-small", 0.0, 1),
+                                                StraightScene("ood-large", 20.0, 3)};
+  std::vector<scene::Scene> all = id_scenes;
+  all.insert(all.end(), ood_scenes.begin(), ood_scenes.end());
+  const std::string id_path =
+      WriteCache(TempPath("eval_pool_id.tbscache"), homogenize::Task::kJoint, id_scenes);
+  const std::string ood_path =
+      WriteCache(TempPath("eval_pool_ood.tbscache"), homogenize::Task::kJoint, ood_scenes);
+  ShiftingPredictor predictor(all, [](const std::string& id, int) {
+    return id == "id-small" || id == "ood-large" ? 3.0 : 0.0;
+  });
+  absl::StatusOr<EvalComparison> comparison =
+      EvaluateIdOod(id_path, ood_path, predictor, EvalOptions{});
+  ASSERT_TRUE(comparison.ok()) << comparison.status();
+  const metrics::RobustnessDelta& delta = comparison->delta.at("actorMR6");
+  EXPECT_DOUBLE_EQ(delta.id_value, 0.25);
+  EXPECT_DOUBLE_EQ(delta.ood_value, 0.75);
+  EXPECT_DOUBLE_EQ(delta.absolute, 0.5);
+  ASSERT_TRUE(delta.relative_percent.has_value());
+  EXPECT_NEAR(*delta.relative_percent, 200.0, 1e-9);
+  std::remove(id_path.c_str());
+  std::remove(ood_path.c_str());
+}
+
+// 5 history + 6 future steps of light states, step s marked by lane id s. Cut to 2 future steps:
+// 5 + 2 = 7 entries left, the first seven (lane ids 0..6).
+TEST(SceneRequestTest, TruncateHorizonCutsTrafficLights) {
+  scene::Scene scene = StraightScene("lights", 0.0);
+  for (int s = 0; s < testing::kHistory + testing::kFuture; ++s) {
+    scene::TrafficLightState light;
+    light.lane_id = s;
+    light.state = scene::TrafficSignalState::kUnknown;
+    scene.truth.map.traffic_lights.push_back({light});
+  }
+  ASSERT_TRUE(TruncateHorizon(2, &scene).ok());
+  EXPECT_EQ(scene.truth.num_future_steps, 2);
+  ASSERT_EQ(scene.truth.map.traffic_lights.size(), 7u);
+  for (int s = 0; s < 7; ++s) {
+    ASSERT_EQ(scene.truth.map.traffic_lights[static_cast<size_t>(s)].size(), 1u);
+    EXPECT_EQ(scene.truth.map.traffic_lights[static_cast<size_t>(s)][0].lane_id, s);
+  }
+  EXPECT_EQ(scene.truth.agents[0].positions.rows(), 2);
 }
 
 }  // namespace
