@@ -1,5 +1,6 @@
 include(GoogleTest)
 add_subdirectory(unit)
+add_subdirectory(e2e)
 if(TRAJBENCH_BENCHMARKS)
   add_subdirectory(bench)
 endif()

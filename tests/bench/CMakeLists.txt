@@ -15,3 +15,17 @@ foreach(source ${benches})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(bench.${stem}.smoke PROPERTIES LABELS "bench")
 endforeach()
+
+# The plugin-host round trip needs the trivial (fault, mode none) plugin and the worker executable.
+target_link_libraries(plugin_host_bench PRIVATE trajbench::plugin_host)
+add_dependencies(plugin_host_bench trajbench_plugin_fault trajbench-plugin-worker)
+target_compile_definitions(plugin_host_bench PRIVATE
+  TRAJBENCH_FAULT_PLUGIN_PATH="$<TARGET_FILE:trajbench_plugin_fault>"
+  TRAJBENCH_PLUGIN_WORKER_PATH="$<TARGET_FILE:trajbench-plugin-worker>")
+
+# End-to-end evaluation of the constant_velocity baseline, in-process and in worker processes.
+target_link_libraries(eval_bench PRIVATE trajbench::eval trajbench::plugin_host)
+add_dependencies(eval_bench trajbench_plugin_constant_velocity trajbench-plugin-worker)
+target_compile_definitions(eval_bench PRIVATE
+  TRAJBENCH_CONSTANT_VELOCITY_PLUGIN_PATH="$<TARGET_FILE:trajbench_plugin_constant_velocity>"
+  TRAJBENCH_PLUGIN_WORKER_PATH="$<TARGET_FILE:trajbench-plugin-worker>")

@@ -1,0 +1,8 @@
+# End-to-end tests of the `trajbench` command with the bundled plugins (label e2e).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(e2e_plugins constant_velocity poly_kalman lane_follow sim_sampler fault)
+add_test(NAME e2e.eval_baselines
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/eval_baselines_test.py
+                 --trajbench $<TARGET_FILE:trajbench> --lib-dir ${CMAKE_BINARY_DIR}/lib
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/eval_baselines)
+set_tests_properties(e2e.eval_baselines PROPERTIES LABELS e2e TIMEOUT 900)
