@@ -185,26 +185,27 @@ absl::StatusOr<std::vector<double>> DecodeColumn(size_t count, WireReader& in, c
     return in.Error(field, absl::StrCat(count, " values cannot fit in ", in.remaining(), " bytes"));
   }
   std::vector<uint64_t> integers(count);
-  for (size_t i = 0; i < count; ++i) {
-    absl::StatusOr<uint64_t> raw = in.ReadVarint(field);
-    if (!raw.ok()) return raw.status();
-    integers[i] = UnZigZag(*raw);
-  }
+  if (absl::Status read = in.ReadVarints(integers, field); !read.ok()) return read;
+  for (uint64_t& integer : integers) integer = UnZigZag(integer);
   UndoDelta(integers, *order);
   std::vector<double> values(count);
-  for (size_t i = 0; i < count; ++i) {
-    switch (static_cast<ColumnKind>(*kind)) {
-      case ColumnKind::kDecimal:
+  switch (static_cast<ColumnKind>(*kind)) {
+    case ColumnKind::kDecimal:
+      for (size_t i = 0; i < count; ++i) {
         values[i] = FromDecimal(static_cast<int64_t>(integers[i]), *decimals);
-        break;
-      case ColumnKind::kFloat32:
+      }
+      break;
+    case ColumnKind::kFloat32:
+      for (size_t i = 0; i < count; ++i) {
         values[i] = static_cast<double>(
             std::bit_cast<float>(static_cast<uint32_t>(BitsFromOrdered(integers[i], 32))));
-        break;
-      case ColumnKind::kFloat64:
+      }
+      break;
+    case ColumnKind::kFloat64:
+      for (size_t i = 0; i < count; ++i) {
         values[i] = std::bit_cast<double>(BitsFromOrdered(integers[i], 64));
-        break;
-    }
+      }
+      break;
   }
   return values;
 }

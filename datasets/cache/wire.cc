@@ -92,6 +92,23 @@ absl::StatusOr<uint64_t> WireReader::ReadVarint(const char* field) {
   return Error(field, "varint longer than 10 bytes");
 }
 
+absl::Status WireReader::ReadVarints(std::span<uint64_t> out, const char* field) {
+  const size_t size = data_.size();
+  for (uint64_t& value : out) {
+    uint64_t result = 0;
+    for (int shift = 0;; shift += 7) {
+      if (shift >= 64) return Error(field, "varint longer than 10 bytes");
+      if (offset_ >= size) return Error(field, "truncated varint");
+      const uint8_t byte = static_cast<uint8_t>(data_[offset_++]);
+      if (shift == 63 && byte > 1) return Error(field, "varint overflows 64 bits");
+      result |= static_cast<uint64_t>(byte & 0x7f) << shift;
+      if ((byte & 0x80) == 0) break;
+    }
+    value = result;
+  }
+  return absl::OkStatus();
+}
+
 absl::StatusOr<int64_t> WireReader::ReadSignedVarint(const char* field) {
   absl::StatusOr<uint64_t> bits = ReadVarint(field);
   if (!bits.ok()) return bits.status();

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -53,6 +54,8 @@ class WireReader {
   absl::StatusOr<double> ReadDouble(const char* field);
   absl::StatusOr<uint64_t> ReadVarint(const char* field);
   absl::StatusOr<int64_t> ReadSignedVarint(const char* field);
+  // out.size() consecutive varints, as ReadVarint each (the same errors), in one tight loop.
+  absl::Status ReadVarints(std::span<uint64_t> out, const char* field);
   absl::StatusOr<std::string_view> ReadBytes(size_t size, const char* field);
   // A string of at most max_size bytes.
   absl::StatusOr<std::string> ReadString(size_t max_size, const char* field);

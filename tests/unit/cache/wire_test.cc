@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace trajbench::cache {
 namespace {
@@ -90,6 +91,36 @@ TEST(WireTest, RejectsOverlongAndOverflowingVarints) {
   const absl::StatusOr<uint64_t> value = overflow.ReadVarint("v");
   ASSERT_FALSE(value.ok());
   EXPECT_THAT(value.status().message(), HasSubstr("overflows"));
+}
+
+TEST(WireTest, ReadVarintsDecodesRunsAndRejectsWhatReadVarintRejects) {
+  // 0, 127 and 300 as in VarintBytesMatchTheLeb128Definition, then 2^63 (nine 0x80 bytes and a
+  // final 0x01: the largest tenth byte allowed).
+  const std::string bytes =
+      std::string("\x00\x7f\xac\x02", 4) + std::string(9, '\x80') + std::string("\x01", 1);
+  WireReader in(bytes, "w");
+  std::vector<uint64_t> values(4);
+  ASSERT_TRUE(in.ReadVarints(values, "v").ok());
+  EXPECT_EQ(values, (std::vector<uint64_t>{0, 127, 300, uint64_t{1} << 63}));
+  EXPECT_TRUE(in.ExpectEnd().ok());
+
+  const std::string truncated_bytes("\x05\xac", 2);  // 5, then a varint cut after one byte
+  WireReader truncated(truncated_bytes, "w");
+  std::vector<uint64_t> two(2);
+  const absl::Status cut = truncated.ReadVarints(two, "col");
+  EXPECT_THAT(cut.message(), HasSubstr("col: truncated varint"));
+
+  const std::string overlong_bytes = std::string(10, '\x80') + std::string("\x01", 1);
+  WireReader overlong(overlong_bytes, "w");
+  WireReader overlong_single(overlong_bytes, "w");
+  std::vector<uint64_t> one(1);
+  // The tenth byte carries a continuation bit, so it exceeds the one bit left: the same error.
+  const absl::Status run = overlong.ReadVarints(one, "v");
+  EXPECT_EQ(run.message(), overlong_single.ReadVarint("v").status().message());
+  EXPECT_THAT(run.message(), HasSubstr("overflows"));
+  const std::string overflow_bytes = std::string(9, '\xff') + std::string("\x02", 1);
+  WireReader overflow(overflow_bytes, "w");
+  EXPECT_THAT(overflow.ReadVarints(one, "v").message(), HasSubstr("overflows"));
 }
 
 TEST(WireTest, CountsAndRangesAreCheckedBeforeUse) {
