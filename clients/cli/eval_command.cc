@@ -252,7 +252,9 @@ void AddEvalCommand(CLI::App& app, int& exit_code) {
                       "Future steps to score (0: the cache's; may be shorter)");
   command->add_option("--subset", request->subset, "all, r20p or c500");
   command->add_option("--seed", request->seed, "Seed of the subset, bootstrap and requests");
-  command->add_option("--isolation", request->isolation, "process or inprocess");
+  command->add_option("--isolation", request->isolation,
+                      "process (sandboxed workers, the default) or inprocess (trusted plugins "
+                      "only: no deadline, a crash ends the command)");
   command->add_option("--threads", request->threads, "Parallel scenes (= plugin instances)");
   command->add_option("--deadline-ms", request->deadline_ms,
                       "Per-scene deadline (process isolation)");

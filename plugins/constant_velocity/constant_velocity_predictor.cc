@@ -1,6 +1,7 @@
 #include "plugins/constant_velocity/constant_velocity_predictor.h"
 
 #include "plugins/baseline_common/agent_state.h"
+#include "plugins/baseline_common/baseline_info.h"
 #include "plugins/baseline_common/config.h"
 #include "plugins/baseline_common/finite_output.h"
 #include "plugins/baseline_common/request_checks.h"
@@ -18,16 +19,7 @@ ConstantVelocityPredictor::ConstantVelocityPredictor(const std::string& config_j
   ParseConfig(kName, config_json, {});
 }
 
-plugin::Info ConstantVelocityPredictor::Describe() const {
-  plugin::Info info;
-  info.name = kName;
-  info.version = "1.0";
-  info.parameter_count = 0;
-  info.supported_tasks = kTasks;
-  info.num_modes = 1;
-  info.thread_safe = true;
-  return info;
-}
+plugin::Info ConstantVelocityPredictor::Describe() const { return BaselineInfo(kName, kTasks, 1); }
 
 void ConstantVelocityPredictor::Predict(const plugin::Scene& scene, const plugin::Request& request,
                                         plugin::Output& output) {

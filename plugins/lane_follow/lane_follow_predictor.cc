@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "plugins/baseline_common/agent_state.h"
+#include "plugins/baseline_common/baseline_info.h"
 #include "plugins/baseline_common/candidate_paths.h"
 #include "plugins/baseline_common/config.h"
 #include "plugins/baseline_common/finite_output.h"
@@ -64,16 +65,7 @@ LaneFollowPredictor::LaneFollowPredictor(const std::string& config_json) {
   modes_ = ConfigInt(kName, config, "modes", modes_, 1, kMaxModes);
 }
 
-plugin::Info LaneFollowPredictor::Describe() const {
-  plugin::Info info;
-  info.name = kName;
-  info.version = "1.0";
-  info.parameter_count = 0;
-  info.supported_tasks = kTasks;
-  info.num_modes = modes_;
-  info.thread_safe = true;
-  return info;
-}
+plugin::Info LaneFollowPredictor::Describe() const { return BaselineInfo(kName, kTasks, modes_); }
 
 void LaneFollowPredictor::Predict(const plugin::Scene& scene, const plugin::Request& request,
                                   plugin::Output& output) {

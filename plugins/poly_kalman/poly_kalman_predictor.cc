@@ -8,6 +8,7 @@
 #include "datasets/poly/bernstein.h"
 #include "datasets/poly/bernstein_curve.h"
 #include "plugins/baseline_common/agent_state.h"
+#include "plugins/baseline_common/baseline_info.h"
 #include "plugins/baseline_common/config.h"
 #include "plugins/baseline_common/finite_output.h"
 #include "plugins/baseline_common/path_motion.h"
@@ -115,16 +116,7 @@ PolyKalmanPredictor::PolyKalmanPredictor(const std::string& config_json) {
   yaw_rate_sigma_ = ConfigDouble(kName, config, "yaw_rate_sigma", yaw_rate_sigma_, 0.0, 2.0);
 }
 
-plugin::Info PolyKalmanPredictor::Describe() const {
-  plugin::Info info;
-  info.name = kName;
-  info.version = "1.0";
-  info.parameter_count = 0;
-  info.supported_tasks = kTasks;
-  info.num_modes = modes_;
-  info.thread_safe = true;
-  return info;
-}
+plugin::Info PolyKalmanPredictor::Describe() const { return BaselineInfo(kName, kTasks, modes_); }
 
 void PolyKalmanPredictor::Predict(const plugin::Scene& scene, const plugin::Request& request,
                                   plugin::Output& output) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "plugins/baseline_common/agent_state.h"
+#include "plugins/baseline_common/baseline_info.h"
 #include "plugins/baseline_common/candidate_paths.h"
 #include "plugins/baseline_common/config.h"
 #include "plugins/baseline_common/finite_output.h"
@@ -108,14 +109,7 @@ SimSamplerPredictor::SimSamplerPredictor(const std::string& config_json) {
 }
 
 plugin::Info SimSamplerPredictor::Describe() const {
-  plugin::Info info;
-  info.name = kName;
-  info.version = "1.0";
-  info.parameter_count = 0;
-  info.supported_tasks = TRAJBENCH_TASK_SIM_AGENTS;
-  info.num_modes = kRolloutInfoModes;
-  info.thread_safe = true;
-  return info;
+  return BaselineInfo(kName, TRAJBENCH_TASK_SIM_AGENTS, kRolloutInfoModes);
 }
 
 void SimSamplerPredictor::Predict(const plugin::Scene& scene, const plugin::Request& request,

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <exception>
-#include <new>
 #include <optional>
 
 #include "absl/strings/str_cat.h"
 #include "datasets/scene/status_macros.h"
+#include "server/plugin_host/host_call_guard.h"
 #include "server/plugin_host/plugin_call.h"
 #include "server/plugin_host/scene_view.h"
 
@@ -36,15 +35,7 @@ absl::StatusOr<std::unique_ptr<InProcessPredictor>> InProcessPredictor::Open(
 
 absl::StatusOr<metrics::Prediction> InProcessPredictor::Predict(
     const scene::SceneInput& input, const predictor::PredictRequest& request) {
-  try {
-    return PredictOnFreeInstance(input, request);
-  } catch (const std::bad_alloc&) {
-    return absl::ResourceExhaustedError(
-        absl::StrCat("scene '", input.scene_id, "': out of memory in the plugin host"));
-  } catch (const std::exception& e) {
-    return absl::InternalError(
-        absl::StrCat("scene '", input.scene_id, "': plugin host error: ", e.what()));
-  }
+  return GuardHostCall(input.scene_id, [&] { return PredictOnFreeInstance(input, request); });
 }
 
 absl::StatusOr<metrics::Prediction> InProcessPredictor::PredictOnFreeInstance(

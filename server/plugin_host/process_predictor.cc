@@ -1,11 +1,10 @@
 #include "server/plugin_host/process_predictor.h"
 
 #include <algorithm>
-#include <exception>
-#include <new>
 
 #include "absl/strings/str_cat.h"
 #include "datasets/scene/status_macros.h"
+#include "server/plugin_host/host_call_guard.h"
 
 namespace trajbench::plugin_host {
 namespace {
@@ -48,15 +47,7 @@ PluginHostStats ProcessPredictor::stats() const {
 
 absl::StatusOr<metrics::Prediction> ProcessPredictor::Predict(
     const scene::SceneInput& input, const predictor::PredictRequest& request) {
-  try {
-    return PredictOnFreeWorker(input, request);
-  } catch (const std::bad_alloc&) {
-    return absl::ResourceExhaustedError(
-        absl::StrCat("scene '", input.scene_id, "': out of memory in the plugin host"));
-  } catch (const std::exception& e) {
-    return absl::InternalError(
-        absl::StrCat("scene '", input.scene_id, "': plugin host error: ", e.what()));
-  }
+  return GuardHostCall(input.scene_id, [&] { return PredictOnFreeWorker(input, request); });
 }
 
 absl::StatusOr<metrics::Prediction> ProcessPredictor::PredictOnFreeWorker(

@@ -19,7 +19,7 @@ using eval::testing::StraightScene;
 using eval::testing::WriteCache;
 using ::testing::HasSubstr;
 
-std::string TempPath(const std::string& name) { return ::testing::TempDir() + "/" + name; }
+std::string TempPath(const std::string& name) { return eval::testing::UniqueTempPath(name); }
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);

@@ -2,12 +2,15 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "absl/strings/str_cat.h"
 
 namespace trajbench::cli {
 namespace {
@@ -363,7 +366,8 @@ TEST(PerSceneTest, OneLinePerPredictedScene) {
 }
 
 TEST(WriteFileAtomicallyTest, WritesAndLeavesNoTemporary) {
-  const std::string path = ::testing::TempDir() + "/eval_report_atomic.json";
+  const std::string path =
+      absl::StrCat(::testing::TempDir(), "/eval_report_atomic_", ::getpid(), ".json");
   ASSERT_TRUE(WriteFileAtomically(path, "{}\n").ok());
   std::ifstream in(path);
   std::string contents((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

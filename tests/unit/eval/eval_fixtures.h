@@ -8,22 +8,35 @@
 // ShiftingPredictor: for every output agent and each of request.num_modes modes, the truth
 // position of step j shifted by offset(scene id, j) metres in +y, heading 0, equal
 // probabilities; fails the scenes named in `failures` with their status.
+// UniqueTempPath(name): a path in the test temp directory that no other test (ctest runs them in
+// parallel processes) and no other run uses: suite, test name and process id in the file name.
 #ifndef TRAJBENCH_TESTS_UNIT_EVAL_EVAL_FIXTURES_H_
 #define TRAJBENCH_TESTS_UNIT_EVAL_EVAL_FIXTURES_H_
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "absl/strings/str_cat.h"
 #include "datasets/cache/scene_cache_writer.h"
 #include "datasets/homogenize/task.h"
 #include "server/predictor/predictor.h"
 
 namespace trajbench::eval::testing {
+
+inline std::string UniqueTempPath(const std::string& name) {
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string stem = test == nullptr ? std::string("none")
+                                     : absl::StrCat(test->test_suite_name(), "_", test->name());
+  std::replace(stem.begin(), stem.end(), '/', '_');
+  return absl::StrCat(::testing::TempDir(), "/", stem, "_", ::getpid(), "_", name);
+}
 
 inline constexpr int kHistory = 5;
 inline constexpr int kFuture = 6;

@@ -23,7 +23,7 @@ using testing::ShiftingPredictor;
 using testing::StraightScene;
 using testing::WriteCache;
 
-std::string TempPath(const std::string& name) { return ::testing::TempDir() + "/" + name; }
+std::string TempPath(const std::string& name) { return testing::UniqueTempPath(name); }
 
 std::vector<scene::Scene> Scenes(const std::string& prefix, int count) {
   std::vector<scene::Scene> scenes;
