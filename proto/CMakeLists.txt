@@ -20,3 +20,14 @@ trajbench_proto_library(waymo PROTOS
   waymo/scenario.proto
   waymo/sim_agents_submission.proto
   waymo/motion_submission.proto)
+
+# The service contract: messages plus the gRPC stubs (<file>.grpc.pb.h).
+trajbench_proto_library(service PROTOS
+  trajbench/v1/scene.proto
+  trajbench/v1/results.proto
+  trajbench/v1/service.proto)
+protobuf_generate(TARGET trajbench_service_proto LANGUAGE grpc
+  GENERATE_EXTENSIONS .grpc.pb.h .grpc.pb.cc
+  PLUGIN "protoc-gen-grpc=$<TARGET_FILE:gRPC::grpc_cpp_plugin>"
+  IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR} PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(trajbench_service_proto PUBLIC gRPC::grpc++)
