@@ -9,11 +9,11 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "clients/cli/raw_sources.h"
 #include "datasets/argoverse2/a2_scenario_reader.h"
 #include "datasets/cache/scene_cache_writer.h"
 #include "datasets/homogenize/step_window.h"
 #include "datasets/homogenize/task.h"
+#include "datasets/scene/raw_sources.h"
 #include "datasets/waymo/scenario_conversion.h"
 #include "datasets/waymo/tfrecord_reader.h"
 #include "waymo/scenario.pb.h"
@@ -140,7 +140,7 @@ absl::StatusOr<ImportSummary> RunImport(
     options.homogenize.horizon_steps = homogenize::DefaultHorizonSteps(options.dataset);
   }
   const auto start = std::chrono::steady_clock::now();
-  absl::StatusOr<RawSources> sources = FindRawSources(options.raw_paths);
+  absl::StatusOr<scene::RawSources> sources = scene::FindRawSources(options.raw_paths);
   if (!sources.ok()) return sources.status();
   const bool a2 = options.dataset == scene::DatasetId::kArgoverse2;
   if (a2 && sources->a2_scenario_dirs.empty()) {

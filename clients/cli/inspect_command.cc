@@ -12,11 +12,11 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
-#include "clients/cli/raw_sources.h"
 #include "datasets/argoverse2/a2_scenario_reader.h"
 #include "datasets/argoverse2/parquet_table.h"
 #include "datasets/argoverse2/row_dump.h"
 #include "datasets/cache/scene_cache_reader.h"
+#include "datasets/scene/raw_sources.h"
 #include "datasets/waymo/motion_submission.h"
 #include "datasets/waymo/scenario_file.h"
 #include "datasets/waymo/sim_agents_submission.h"
@@ -185,7 +185,7 @@ absl::Status InspectPath(const std::string& path, SceneSummary& summary,
                          std::set<std::string>& kinds) {
   std::error_code error;
   if (fs::is_directory(path, error)) {
-    absl::StatusOr<RawSources> sources = FindRawSources({path});
+    absl::StatusOr<scene::RawSources> sources = scene::FindRawSources({path});
     if (!sources.ok()) return sources.status();
     for (const std::string& dir : sources->a2_scenario_dirs) {
       absl::StatusOr<scene::RawScene> raw = argoverse2::ReadA2ScenarioDir(dir);
@@ -207,7 +207,7 @@ absl::Status InspectPath(const std::string& path, SceneSummary& summary,
     return InspectParquet(path, summary, kinds);
   }
   if (name.find(".binproto") != std::string::npos) return InspectSubmission(path, summary, kinds);
-  if (IsWoShardName(path)) {
+  if (scene::IsWoShardName(path)) {
     kinds.insert("wo_scenario");
     return InspectWoShard(path, summary);
   }

@@ -50,7 +50,7 @@ struct ScoreRequest {
 };
 
 // The metric keys of the result in table order.
-std::vector<std::string> OrderedMetricKeys(const ScoreResult& result) {
+std::vector<std::string> OrderedMetricKeys(const scoring::ScoreResult& result) {
   std::vector<std::string> keys;
   for (const char* key : kSimAgentsFieldOrder) {
     if (result.metrics.count(key) > 0) keys.push_back(key);
@@ -86,9 +86,9 @@ class StageProgressBars {
 };
 
 int RunScoreCommand(const ScoreRequest& request) {
-  ScoreOptions options;
-  absl::StatusOr<ScoreFormat> format = ParseScoreFormat(request.format);
-  absl::StatusOr<ScoreSubset> subset = ParseScoreSubset(request.subset);
+  scoring::ScoreOptions options;
+  absl::StatusOr<scoring::ScoreFormat> format = scoring::ParseScoreFormat(request.format);
+  absl::StatusOr<scoring::ScoreSubset> subset = scoring::ParseScoreSubset(request.subset);
   if (!format.ok() || !subset.ok()) {
     std::cerr << "trajbench score: "
               << (!format.ok() ? format.status().message() : subset.status().message()) << "\n";
@@ -103,8 +103,8 @@ int RunScoreCommand(const ScoreRequest& request) {
   options.threads = request.threads;
   options.allow_missing = request.allow_missing;
   StageProgressBars bars;
-  absl::StatusOr<ScoreResult> result =
-      RunScore(options, [&bars](const std::string& stage, int64_t done, int64_t total) {
+  absl::StatusOr<scoring::ScoreResult> result =
+      scoring::RunScore(options, [&bars](const std::string& stage, int64_t done, int64_t total) {
         bars.Update(stage, done, total);
       });
   bars.Finish();
@@ -126,7 +126,7 @@ int RunScoreCommand(const ScoreRequest& request) {
 
 }  // namespace
 
-nlohmann::json ScoreResultToJson(const ScoreResult& result) {
+nlohmann::json ScoreResultToJson(const scoring::ScoreResult& result) {
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& [key, value] : result.metrics) metrics[key] = value;
   nlohmann::json intervals = nlohmann::json::object();
@@ -134,9 +134,9 @@ nlohmann::json ScoreResultToJson(const ScoreResult& result) {
     intervals[key] = {interval.first, interval.second};
   }
   return nlohmann::json{
-      {"format", ScoreFormatName(result.format)},
+      {"format", scoring::ScoreFormatName(result.format)},
       {"config", result.config},
-      {"subset", ScoreSubsetName(result.subset)},
+      {"subset", scoring::ScoreSubsetName(result.subset)},
       {"scenarios", result.scenarios},
       {"truth_scenarios", result.truth_scenarios},
       {"subset_scenarios", result.subset_scenarios},
@@ -150,11 +150,11 @@ nlohmann::json ScoreResultToJson(const ScoreResult& result) {
   };
 }
 
-std::string FormatScoreTable(const ScoreResult& result) {
+std::string FormatScoreTable(const scoring::ScoreResult& result) {
   std::vector<std::pair<std::string, std::string>> rows = {
-      {"format", ScoreFormatName(result.format)},
+      {"format", scoring::ScoreFormatName(result.format)},
       {"config", result.config},
-      {"subset", ScoreSubsetName(result.subset)},
+      {"subset", scoring::ScoreSubsetName(result.subset)},
       {"scenarios", absl::StrCat(result.scenarios)},
       {"truth_scenarios", absl::StrCat(result.truth_scenarios)},
       {"missing_scenarios", absl::StrCat(result.missing_scenarios)},

@@ -15,15 +15,15 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "clients/cli/score_pipeline.h"
+#include "server/scoring/score_pipeline.h"
 
 namespace trajbench::cli {
 
-nlohmann::json ScoreResultToJson(const ScoreResult& result);
+nlohmann::json ScoreResultToJson(const scoring::ScoreResult& result);
 
 // One "key value" line per entry: the run description, then the metrics: the Sim Agents fields in
 // the order of SceneRealism, other keys (e.g. the motion metrics) after them in name order.
-std::string FormatScoreTable(const ScoreResult& result);
+std::string FormatScoreTable(const scoring::ScoreResult& result);
 
 // Registers `score` under `app`; the callback stores its exit code in `exit_code`.
 void AddScoreCommand(CLI::App& app, int& exit_code);

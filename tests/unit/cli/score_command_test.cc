@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "clients/cli/app.h"
-#include "clients/cli/score_pipeline.h"
 #include "datasets/waymo/motion_submission.h"
 #include "datasets/waymo/scenario_file.h"
 #include "datasets/waymo/sim_agents_submission.h"
+#include "server/scoring/score_pipeline.h"
 
 namespace trajbench::cli {
 namespace {
@@ -107,20 +107,20 @@ std::string WriteExtraTruthShard() {
   return path;
 }
 
-ScoreOptions SampleOptions(const std::string& submission) {
-  ScoreOptions options;
-  options.format = ScoreFormat::kWaymoSimAgents;
+scoring::ScoreOptions SampleOptions(const std::string& submission) {
+  scoring::ScoreOptions options;
+  options.format = scoring::ScoreFormat::kWaymoSimAgents;
   options.truth_paths = {kWoScenario};
   options.submission_paths = {submission};
   options.config = "2025";
   return options;
 }
 
-double Metametric(const ScoreResult& result) { return result.metrics.at("metametric"); }
+double Metametric(const scoring::ScoreResult& result) { return result.metrics.at("metametric"); }
 
 TEST(ScoreTest, RealSubmissionAsBinprotoAndAsTarGzScoresAlike) {
   if (!SamplesPresent()) GTEST_SKIP() << "skipped: the WO sample scenario or submission is absent";
-  absl::StatusOr<ScoreResult> plain = RunScore(SampleOptions(kWoSubmission));
+  absl::StatusOr<scoring::ScoreResult> plain = scoring::RunScore(SampleOptions(kWoSubmission));
   ASSERT_TRUE(plain.ok()) << plain.status();
   EXPECT_EQ(plain->scenarios, 1);
   EXPECT_EQ(plain->truth_scenarios, 1);
@@ -134,9 +134,9 @@ TEST(ScoreTest, RealSubmissionAsBinprotoAndAsTarGzScoresAlike) {
   const std::string archive = TempPath("score_submission.tar.gz");
   WriteSubmissionTarGz(archive, "submission/test_submission.binproto-00000-of-00001",
                        ReadFile(kWoSubmission));
-  ScoreOptions archived_options = SampleOptions(archive);
+  scoring::ScoreOptions archived_options = SampleOptions(archive);
   archived_options.threads = 2;
-  absl::StatusOr<ScoreResult> archived = RunScore(archived_options);
+  absl::StatusOr<scoring::ScoreResult> archived = scoring::RunScore(archived_options);
   std::remove(archive.c_str());
   ASSERT_TRUE(archived.ok()) << archived.status();
   EXPECT_EQ(archived->scenarios, 1);
@@ -180,16 +180,16 @@ TEST(ScoreTest, JsonOutputOfTheCommandHasTheWaymoFields) {
 TEST(ScoreTest, MissingTruthScenarioFailsUnlessAllowed) {
   if (!SamplesPresent()) GTEST_SKIP() << "skipped: the WO sample scenario or submission is absent";
   const std::string extra = WriteExtraTruthShard();
-  ScoreOptions options = SampleOptions(kWoSubmission);
+  scoring::ScoreOptions options = SampleOptions(kWoSubmission);
   options.truth_paths = {kWoScenario, extra};
-  absl::StatusOr<ScoreResult> strict = RunScore(options);
+  absl::StatusOr<scoring::ScoreResult> strict = scoring::RunScore(options);
   ASSERT_FALSE(strict.ok());
   EXPECT_EQ(strict.status().code(), absl::StatusCode::kFailedPrecondition);
   EXPECT_THAT(std::string(strict.status().message()), HasSubstr("1 of 2"));
   EXPECT_THAT(std::string(strict.status().message()), HasSubstr("extra-scenario"));
 
   options.allow_missing = true;
-  absl::StatusOr<ScoreResult> allowed = RunScore(options);
+  absl::StatusOr<scoring::ScoreResult> allowed = scoring::RunScore(options);
   std::remove(extra.c_str());
   ASSERT_TRUE(allowed.ok()) << allowed.status();
   EXPECT_EQ(allowed->truth_scenarios, 2);
@@ -201,7 +201,7 @@ TEST(ScoreTest, SubmissionScenarioWithoutTruthIsNamed) {
   if (!SamplesPresent()) GTEST_SKIP() << "skipped: the WO sample scenario is absent";
   const std::string submission = TempPath("score_unknown.binproto");
   WriteFile(submission, SubmissionFor("no-such-scenario"));
-  absl::StatusOr<ScoreResult> result = RunScore(SampleOptions(submission));
+  absl::StatusOr<scoring::ScoreResult> result = scoring::RunScore(SampleOptions(submission));
   std::remove(submission.c_str());
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.status().code(), absl::StatusCode::kNotFound);
@@ -213,9 +213,9 @@ TEST(ScoreTest, DuplicateSubmissionScenarioNamesBothShards) {
   if (!SamplesPresent()) GTEST_SKIP() << "skipped: the WO sample scenario or submission is absent";
   const std::string copy = TempPath("score_copy.binproto");
   WriteFile(copy, ReadFile(kWoSubmission));
-  ScoreOptions options = SampleOptions(kWoSubmission);
+  scoring::ScoreOptions options = SampleOptions(kWoSubmission);
   options.submission_paths = {kWoSubmission, copy};
-  absl::StatusOr<ScoreResult> result = RunScore(options);
+  absl::StatusOr<scoring::ScoreResult> result = scoring::RunScore(options);
   std::remove(copy.c_str());
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.status().code(), absl::StatusCode::kInvalidArgument);
@@ -231,7 +231,7 @@ TEST(ScoreTest, RolloutsThatDoNotMatchTheTruthAreNamed) {
   // a single object with id 1 cannot match them.
   const std::string submission = TempPath("score_mismatch.binproto");
   WriteFile(submission, SubmissionFor("637f20cafde22ff8"));
-  absl::StatusOr<ScoreResult> result = RunScore(SampleOptions(submission));
+  absl::StatusOr<scoring::ScoreResult> result = scoring::RunScore(SampleOptions(submission));
   std::remove(submission.c_str());
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.status().code(), absl::StatusCode::kInvalidArgument);
@@ -242,10 +242,10 @@ TEST(ScoreTest, RolloutsThatDoNotMatchTheTruthAreNamed) {
 TEST(ScoreTest, C500OfOneScenarioIsThatScenario) {
   if (!SamplesPresent()) GTEST_SKIP() << "skipped: the WO sample scenario or submission is absent";
   // C500 keeps all scenes when there are fewer than 500, so the score equals the full one.
-  absl::StatusOr<ScoreResult> all = RunScore(SampleOptions(kWoSubmission));
-  ScoreOptions options = SampleOptions(kWoSubmission);
-  options.subset = ScoreSubset::kC500;
-  absl::StatusOr<ScoreResult> c500 = RunScore(options);
+  absl::StatusOr<scoring::ScoreResult> all = scoring::RunScore(SampleOptions(kWoSubmission));
+  scoring::ScoreOptions options = SampleOptions(kWoSubmission);
+  options.subset = scoring::ScoreSubset::kC500;
+  absl::StatusOr<scoring::ScoreResult> c500 = scoring::RunScore(options);
   ASSERT_TRUE(all.ok()) << all.status();
   ASSERT_TRUE(c500.ok()) << c500.status();
   EXPECT_EQ(c500->subset_scenarios, 1);
@@ -256,7 +256,7 @@ TEST(ScoreTest, ArchiveWithoutShardIsAnError) {
   if (!SamplesPresent()) GTEST_SKIP() << "skipped: the WO sample scenario is absent";
   const std::string archive = TempPath("score_no_shard.tar.gz");
   WriteSubmissionTarGz(archive, "notes.txt", "no shard here");
-  absl::StatusOr<ScoreResult> result = RunScore(SampleOptions(archive));
+  absl::StatusOr<scoring::ScoreResult> result = scoring::RunScore(SampleOptions(archive));
   std::remove(archive.c_str());
   ASSERT_FALSE(result.ok());
   EXPECT_THAT(std::string(result.status().message()), HasSubstr(archive));
@@ -291,9 +291,9 @@ TEST(ScoreTest, PerfectMotionPredictionHasNoError) {
   }
   const std::string path = TempPath("score_motion.binproto");
   WriteFile(path, waymo::EncodeMotionSubmission(submission));
-  ScoreOptions options = SampleOptions(path);
-  options.format = ScoreFormat::kWaymoMotion;
-  absl::StatusOr<ScoreResult> result = RunScore(options);
+  scoring::ScoreOptions options = SampleOptions(path);
+  options.format = scoring::ScoreFormat::kWaymoMotion;
+  absl::StatusOr<scoring::ScoreResult> result = scoring::RunScore(options);
   std::remove(path.c_str());
   ASSERT_TRUE(result.ok()) << result.status();
   EXPECT_EQ(result->scenarios, 1);
@@ -306,26 +306,28 @@ TEST(ScoreTest, PerfectMotionPredictionHasNoError) {
 TEST(ScoreTest, EmptySubsetIsAnError) {
   if (!SamplesPresent()) GTEST_SKIP() << "skipped: the WO sample scenario or submission is absent";
   // R20P of one scenario takes floor((1 + 2) / 5) = 0 scenarios.
-  ScoreOptions options = SampleOptions(kWoSubmission);
-  options.subset = ScoreSubset::kR20P;
-  absl::StatusOr<ScoreResult> result = RunScore(options);
+  scoring::ScoreOptions options = SampleOptions(kWoSubmission);
+  options.subset = scoring::ScoreSubset::kR20P;
+  absl::StatusOr<scoring::ScoreResult> result = scoring::RunScore(options);
   EXPECT_EQ(result.status().code(), absl::StatusCode::kFailedPrecondition);
   EXPECT_THAT(std::string(result.status().message()), HasSubstr("r20p"));
 }
 
 TEST(ScoreFormatTest, NamesRoundTripAndUnknownOnesFail) {
-  for (ScoreFormat format :
-       {ScoreFormat::kWaymoSimAgents, ScoreFormat::kWaymoMotion, ScoreFormat::kArgoverse2}) {
-    absl::StatusOr<ScoreFormat> parsed = ParseScoreFormat(ScoreFormatName(format));
+  for (scoring::ScoreFormat format :
+       {scoring::ScoreFormat::kWaymoSimAgents, scoring::ScoreFormat::kWaymoMotion,
+        scoring::ScoreFormat::kArgoverse2}) {
+    absl::StatusOr<scoring::ScoreFormat> parsed =
+        scoring::ParseScoreFormat(scoring::ScoreFormatName(format));
     ASSERT_TRUE(parsed.ok());
     EXPECT_EQ(*parsed, format);
   }
-  EXPECT_FALSE(ParseScoreFormat("waymo").ok());
-  EXPECT_FALSE(ParseScoreSubset("c100").ok());
+  EXPECT_FALSE(scoring::ParseScoreFormat("waymo").ok());
+  EXPECT_FALSE(scoring::ParseScoreSubset("c100").ok());
 }
 
 TEST(FormatScoreTableTest, AlignsKeysAndOrdersWaymoFieldsFirst) {
-  ScoreResult result;
+  scoring::ScoreResult result;
   result.config = "2025";
   result.scenarios = 2;
   result.truth_scenarios = 2;

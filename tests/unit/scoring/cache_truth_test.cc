@@ -1,4 +1,4 @@
-#include "clients/cli/cache_truth.h"
+#include "server/scoring/cache_truth.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -7,8 +7,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "clients/cli/a2_score.h"
-#include "clients/cli/score_pipeline.h"
 #include "datasets/argoverse2/a2_scenario_reader.h"
 #include "datasets/argoverse2/a2_submission.h"
 #include "datasets/cache/scene_cache_writer.h"
@@ -16,8 +14,10 @@
 #include "datasets/waymo/scenario_file.h"
 #include "datasets/waymo/sim_agents_submission.h"
 #include "server/metrics/realism/sim_agents_inputs.h"
+#include "server/scoring/a2_score.h"
+#include "server/scoring/score_pipeline.h"
 
-namespace trajbench::cli {
+namespace trajbench::scoring {
 namespace {
 
 using ::testing::HasSubstr;
@@ -167,4 +167,4 @@ TEST(CacheTruthTest, ScoresHomogenizedSimAgentsRolloutsAgainstACache) {
 }
 
 }  // namespace
-}  // namespace trajbench::cli
+}  // namespace trajbench::scoring

@@ -1,4 +1,4 @@
-#include "clients/cli/a2_forecast_prediction.h"
+#include "server/scoring/a2_forecast_prediction.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace trajbench::cli {
+namespace trajbench::scoring {
 namespace {
 
 using ::testing::HasSubstr;
@@ -67,4 +67,4 @@ TEST(PredictionFromA2Forecast, NamesAnUnknownTrackAndAWrongHorizon) {
 }
 
 }  // namespace
-}  // namespace trajbench::cli
+}  // namespace trajbench::scoring

@@ -1,4 +1,4 @@
-#include "clients/cli/a2_forecast_prediction.h"
+#include "server/scoring/a2_forecast_prediction.h"
 
 #include <cmath>
 #include <string>
@@ -6,7 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 
-namespace trajbench::cli {
+namespace trajbench::scoring {
 namespace {
 
 constexpr double kMinHeadingStep = 0.01;  // metres
@@ -74,4 +74,4 @@ absl::StatusOr<metrics::Prediction> PredictionFromA2Forecast(
   return prediction;
 }
 
-}  // namespace trajbench::cli
+}  // namespace trajbench::scoring

@@ -6,19 +6,19 @@
 // before that the heading is held (an agent that never moves keeps its current heading).
 // InvalidArgument naming the scenario and track when a track is not in the scene or the number of
 // steps differs from the scene's horizon.
-#ifndef TRAJBENCH_CLIENTS_CLI_A2_FORECAST_PREDICTION_H_
-#define TRAJBENCH_CLIENTS_CLI_A2_FORECAST_PREDICTION_H_
+#ifndef TRAJBENCH_SERVER_SCORING_A2_FORECAST_PREDICTION_H_
+#define TRAJBENCH_SERVER_SCORING_A2_FORECAST_PREDICTION_H_
 
 #include "absl/status/statusor.h"
 #include "datasets/argoverse2/a2_submission.h"
 #include "datasets/scene/scene.h"
 #include "server/metrics/core/prediction.h"
 
-namespace trajbench::cli {
+namespace trajbench::scoring {
 
 absl::StatusOr<metrics::Prediction> PredictionFromA2Forecast(
     const scene::Scene& scene, const argoverse2::A2ScenarioForecast& forecast);
 
-}  // namespace trajbench::cli
+}  // namespace trajbench::scoring
 
-#endif  // TRAJBENCH_CLIENTS_CLI_A2_FORECAST_PREDICTION_H_
+#endif  // TRAJBENCH_SERVER_SCORING_A2_FORECAST_PREDICTION_H_

@@ -11,8 +11,8 @@
 // from; an error it returns stops the stream and is returned. A path that does not exist is
 // NotFound, a file that is neither a shard nor an archive InvalidArgument, a directory without
 // either NotFound; reading errors name the file or the entry.
-#ifndef TRAJBENCH_CLIENTS_CLI_SUBMISSION_SHARD_STREAM_H_
-#define TRAJBENCH_CLIENTS_CLI_SUBMISSION_SHARD_STREAM_H_
+#ifndef TRAJBENCH_SERVER_SCORING_SUBMISSION_SHARD_STREAM_H_
+#define TRAJBENCH_SERVER_SCORING_SUBMISSION_SHARD_STREAM_H_
 
 #include <functional>
 #include <string>
@@ -20,7 +20,7 @@
 
 #include "absl/status/status.h"
 
-namespace trajbench::cli {
+namespace trajbench::scoring {
 
 using SubmissionShardVisitor =
     std::function<absl::Status(std::string& bytes, const std::string& source)>;
@@ -28,6 +28,6 @@ using SubmissionShardVisitor =
 absl::Status StreamSubmissionShards(const std::vector<std::string>& paths,
                                     const SubmissionShardVisitor& visit);
 
-}  // namespace trajbench::cli
+}  // namespace trajbench::scoring
 
-#endif  // TRAJBENCH_CLIENTS_CLI_SUBMISSION_SHARD_STREAM_H_
+#endif  // TRAJBENCH_SERVER_SCORING_SUBMISSION_SHARD_STREAM_H_

@@ -1,4 +1,4 @@
-#include "clients/cli/cache_truth.h"
+#include "server/scoring/cache_truth.h"
 
 #include <filesystem>
 #include <fstream>
@@ -7,7 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "datasets/cache/cache_layout.h"
 
-namespace trajbench::cli {
+namespace trajbench::scoring {
 
 bool IsSceneCacheFile(const std::string& path) {
   std::error_code error;
@@ -63,4 +63,4 @@ absl::StatusOr<scene::Scene> CacheTruth::Read(const std::string& id) const {
   return readers_[it->second.first]->Read(it->second.second);
 }
 
-}  // namespace trajbench::cli
+}  // namespace trajbench::scoring

@@ -1,4 +1,4 @@
-#include "clients/cli/a2_score.h"
+#include "server/scoring/a2_score.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include "datasets/argoverse2/a2_submission.h"
 #include "datasets/scene/raw_scene.h"
 
-namespace trajbench::cli {
+namespace trajbench::scoring {
 namespace {
 
 using ::testing::HasSubstr;
@@ -133,4 +133,4 @@ TEST(ScoreA2Test, NamesWhatDoesNotFit) {
 }
 
 }  // namespace
-}  // namespace trajbench::cli
+}  // namespace trajbench::scoring

@@ -1,4 +1,4 @@
-#include "clients/cli/raw_sources.h"
+#include "datasets/scene/raw_sources.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -7,7 +7,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 
-namespace trajbench::cli {
+namespace trajbench::scene {
 namespace {
 
 namespace fs = std::filesystem;
@@ -86,4 +86,4 @@ absl::StatusOr<RawSources> FindRawSources(const std::vector<std::string>& paths)
   return sources;
 }
 
-}  // namespace trajbench::cli
+}  // namespace trajbench::scene

@@ -1,4 +1,4 @@
-#include "clients/cli/submission_shard_stream.h"
+#include "server/scoring/submission_shard_stream.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -10,7 +10,7 @@
 #include "datasets/waymo/sim_agents_submission.h"
 #include "datasets/waymo/submission_archive.h"
 
-namespace trajbench::cli {
+namespace trajbench::scoring {
 namespace {
 
 namespace fs = std::filesystem;
@@ -83,4 +83,4 @@ absl::Status StreamSubmissionShards(const std::vector<std::string>& paths,
   return absl::OkStatus();
 }
 
-}  // namespace trajbench::cli
+}  // namespace trajbench::scoring

@@ -1,4 +1,4 @@
-#include "clients/cli/score_pipeline.h"
+#include "server/scoring/score_pipeline.h"
 
 #include <algorithm>
 #include <atomic>
@@ -12,10 +12,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
-#include "clients/cli/a2_score.h"
-#include "clients/cli/cache_truth.h"
-#include "clients/cli/raw_sources.h"
-#include "clients/cli/submission_shard_stream.h"
+#include "datasets/scene/raw_sources.h"
 #include "datasets/scene/status_macros.h"
 #include "datasets/waymo/motion_submission.h"
 #include "datasets/waymo/scenario_index.h"
@@ -31,8 +28,11 @@
 #include "server/metrics/waymo_motion/motion_metrics_accumulator.h"
 #include "server/metrics/waymo_motion/motion_metrics_config.h"
 #include "server/metrics/waymo_motion/motion_scenario_score.h"
+#include "server/scoring/a2_score.h"
+#include "server/scoring/cache_truth.h"
+#include "server/scoring/submission_shard_stream.h"
 
-namespace trajbench::cli {
+namespace trajbench::scoring {
 namespace {
 
 // The WO Sim Agents native protocol: 1.1 s of history (current step 10) and 8 s simulated.
@@ -155,7 +155,8 @@ absl::StatusOr<Truth> PrepareTruth(const ScoreOptions& options, const ScoreProgr
     TRAJBENCH_ASSIGN_OR_RETURN(truth.cache, CacheTruth::Open(caches));
     for (const std::string& id : truth.cache->ids()) truth.ids.insert(id);
   } else {
-    TRAJBENCH_ASSIGN_OR_RETURN(const RawSources sources, FindRawSources(options.truth_paths));
+    TRAJBENCH_ASSIGN_OR_RETURN(const scene::RawSources sources,
+                               scene::FindRawSources(options.truth_paths));
     if (!sources.a2_scenario_dirs.empty()) {
       return absl::InvalidArgumentError(absl::StrCat(
           sources.a2_scenario_dirs.front(), ": an A2 scenario directory is no truth for ",
@@ -434,4 +435,4 @@ absl::StatusOr<ScoreResult> RunScore(const ScoreOptions& options, const ScorePro
   return result;
 }
 
-}  // namespace trajbench::cli
+}  // namespace trajbench::scoring

@@ -1,8 +1,8 @@
-// The scoring pipeline behind `trajbench score`: an official challenge submission against ground
-// truth in the dataset's native files, streamed so that the WO validation set (44,102 scenarios,
-// a ~30 GB submission archive) is never held in memory.
+// The scoring pipeline behind `trajbench score` and the server's ScoreSubmission: an official
+// challenge submission against ground truth in the dataset's native files, streamed so that the WO
+// validation set (44,102 scenarios, a ~30 GB submission archive) is never held in memory.
 //
-// The truth paths (WO shards or directories of them, raw_sources.h) are indexed once
+// The truth paths (WO shards or directories of them, datasets/scene/raw_sources.h) are indexed once
 // (scenario_index.h) and the subset is chosen: all; r20p = SelectR20P of the truth ids with
 // `subset_seed`; c500 = SelectC500 of the realism meta metric (config `config`) of
 // constant-velocity rollouts, computed for every truth scenario first, scenarios whose meta
@@ -28,8 +28,8 @@
 // not match its truth (InvalidArgument naming the scenario and the shard), an empty subset or no
 // scenario scored at all (FailedPrecondition), plus every reading error (naming the file / entry /
 // record). The a2 format is scored by a2_score.h.
-#ifndef TRAJBENCH_CLIENTS_CLI_SCORE_PIPELINE_H_
-#define TRAJBENCH_CLIENTS_CLI_SCORE_PIPELINE_H_
+#ifndef TRAJBENCH_SERVER_SCORING_SCORE_PIPELINE_H_
+#define TRAJBENCH_SERVER_SCORING_SCORE_PIPELINE_H_
 
 #include <cstdint>
 #include <functional>
@@ -43,7 +43,7 @@
 #include "absl/status/statusor.h"
 #include "server/metrics/stats/metric_accumulator.h"
 
-namespace trajbench::cli {
+namespace trajbench::scoring {
 
 enum class ScoreFormat { kWaymoSimAgents, kWaymoMotion, kArgoverse2 };
 enum class ScoreSubset { kAll, kR20P, kC500 };
@@ -108,6 +108,6 @@ using ScoreProgress = std::function<void(const std::string&, int64_t, int64_t)>;
 absl::StatusOr<ScoreResult> RunScore(const ScoreOptions& options,
                                      const ScoreProgress& progress = {});
 
-}  // namespace trajbench::cli
+}  // namespace trajbench::scoring
 
-#endif  // TRAJBENCH_CLIENTS_CLI_SCORE_PIPELINE_H_
+#endif  // TRAJBENCH_SERVER_SCORING_SCORE_PIPELINE_H_

@@ -1,4 +1,4 @@
-#include "clients/cli/raw_sources.h"
+#include "datasets/scene/raw_sources.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-namespace trajbench::cli {
+namespace trajbench::scene {
 namespace {
 
 namespace fs = std::filesystem;
@@ -101,4 +101,4 @@ TEST_F(RawSourcesTest, OtherRegularFileIsRefused) {
 }
 
 }  // namespace
-}  // namespace trajbench::cli
+}  // namespace trajbench::scene

@@ -6,8 +6,8 @@
 // Open reads every cache's index; the caches must agree on the task and the horizon, and a scene
 // id in two caches is InvalidArgument naming both files. Read is safe from several threads.
 // IsSceneCacheFile says whether a path is a regular file that starts with the cache magic.
-#ifndef TRAJBENCH_CLIENTS_CLI_CACHE_TRUTH_H_
-#define TRAJBENCH_CLIENTS_CLI_CACHE_TRUTH_H_
+#ifndef TRAJBENCH_SERVER_SCORING_CACHE_TRUTH_H_
+#define TRAJBENCH_SERVER_SCORING_CACHE_TRUTH_H_
 
 #include <map>
 #include <memory>
@@ -19,7 +19,7 @@
 #include "datasets/cache/scene_cache_reader.h"
 #include "datasets/scene/scene.h"
 
-namespace trajbench::cli {
+namespace trajbench::scoring {
 
 bool IsSceneCacheFile(const std::string& path);
 
@@ -43,6 +43,6 @@ class CacheTruth {
   int horizon_steps_ = 0;
 };
 
-}  // namespace trajbench::cli
+}  // namespace trajbench::scoring
 
-#endif  // TRAJBENCH_CLIENTS_CLI_CACHE_TRUTH_H_
+#endif  // TRAJBENCH_SERVER_SCORING_CACHE_TRUTH_H_

@@ -1,4 +1,4 @@
-#include "clients/cli/a2_score.h"
+#include "server/scoring/a2_score.h"
 
 #include <algorithm>
 #include <atomic>
@@ -10,19 +10,19 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "clients/cli/a2_forecast_prediction.h"
-#include "clients/cli/cache_truth.h"
-#include "clients/cli/raw_sources.h"
 #include "datasets/argoverse2/a2_scenario_reader.h"
 #include "datasets/argoverse2/a2_submission.h"
 #include "datasets/homogenize/homogenizer.h"
+#include "datasets/scene/raw_sources.h"
 #include "datasets/scene/status_macros.h"
 #include "server/eval/producer_workers.h"
 #include "server/metrics/marginal/joint_metrics.h"
 #include "server/metrics/marginal/marginal_metrics.h"
 #include "server/metrics/stats/metric_accumulator.h"
+#include "server/scoring/a2_forecast_prediction.h"
+#include "server/scoring/cache_truth.h"
 
-namespace trajbench::cli {
+namespace trajbench::scoring {
 namespace {
 
 constexpr int kA2FutureSteps = 60;
@@ -61,7 +61,7 @@ absl::StatusOr<A2Truth> OpenTruth(const std::vector<std::string>& paths) {
     TRAJBENCH_ASSIGN_OR_RETURN(truth.cache, CacheTruth::Open(paths));
     return truth;
   }
-  TRAJBENCH_ASSIGN_OR_RETURN(const RawSources sources, FindRawSources(paths));
+  TRAJBENCH_ASSIGN_OR_RETURN(const scene::RawSources sources, scene::FindRawSources(paths));
   if (!sources.wo_shards.empty()) {
     return absl::InvalidArgumentError(
         absl::StrCat(sources.wo_shards.front(),
@@ -210,4 +210,4 @@ absl::Status ScoreA2Submissions(const ScoreOptions& options, const ScoreProgress
   return SetAggregateMetrics(accumulator, options.subset_seed, result);
 }
 
-}  // namespace trajbench::cli
+}  // namespace trajbench::scoring

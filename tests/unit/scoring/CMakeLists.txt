@@ -1,0 +1,1 @@
+trajbench_unit_tests(scoring DEPS trajbench::scoring)
