@@ -1,0 +1,13 @@
+// `trajbench admin`.
+#ifndef TRAJBENCH_CLIENTS_CLI_ADMIN_COMMAND_H_
+#define TRAJBENCH_CLIENTS_CLI_ADMIN_COMMAND_H_
+
+#include <CLI/CLI.hpp>
+
+namespace trajbench::cli {
+
+void AddAdminCommand(CLI::App& app, int& exit_code);
+
+}  // namespace trajbench::cli
+
+#endif  // TRAJBENCH_CLIENTS_CLI_ADMIN_COMMAND_H_

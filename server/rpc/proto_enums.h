@@ -1,0 +1,22 @@
+// The store's and the homogenizer's enumerations as the service's proto enumerations, and back.
+#ifndef TRAJBENCH_SERVER_RPC_PROTO_ENUMS_H_
+#define TRAJBENCH_SERVER_RPC_PROTO_ENUMS_H_
+
+#include <optional>
+
+#include "datasets/homogenize/task.h"
+#include "server/store/store.h"
+#include "trajbench/v1/results.pb.h"
+#include "trajbench/v1/scene.pb.h"
+
+namespace trajbench::rpc {
+
+trajbench::v1::SubmissionStatus ToProtoStatus(store::SubmissionStatus status);
+// None for SUBMISSION_STATUS_UNSPECIFIED and values outside the enumeration.
+std::optional<store::SubmissionStatus> FromProtoStatus(int status);
+trajbench::v1::SubmissionKind ToProtoKind(store::SubmissionKind kind);
+trajbench::v1::Task ToProtoTask(homogenize::Task task);
+
+}  // namespace trajbench::rpc
+
+#endif  // TRAJBENCH_SERVER_RPC_PROTO_ENUMS_H_
