@@ -6,7 +6,9 @@ target_compile_definitions(trajbench_cli PRIVATE TRAJBENCH_VERSION="${PROJECT_VE
 target_link_libraries(trajbench_cli PUBLIC
   trajbench::poly trajbench::argoverse2 trajbench::waymo trajbench::homogenize trajbench::cache
   trajbench::synthetic trajbench::metrics_realism trajbench::metrics_stats trajbench::metrics_marginal
-  trajbench::metrics_waymo_motion trajbench::eval trajbench::plugin_host CLI11::CLI11 nlohmann_json::nlohmann_json absl::status
+  trajbench::metrics_waymo_motion trajbench::eval trajbench::plugin_host trajbench::analysis
+  trajbench::store trajbench::suites trajbench::wire trajbench::scoring trajbench::rpc
+  trajbench::service_proto gRPC::grpc++ CLI11::CLI11 nlohmann_json::nlohmann_json absl::status
   absl::statusor absl::strings absl::str_format Threads::Threads)
 add_library(trajbench::cli ALIAS trajbench_cli)
 
