@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "absl/status/statusor.h"
+#include "clients/cli/analyze_noise_json.h"
 #include "clients/cli/progress_bar.h"
 #include "datasets/synthetic/dataset_writer.h"
 #include "datasets/synthetic/domain.h"
@@ -22,6 +23,7 @@ struct SynthRequest {
   int64_t scenes = 0;
   uint64_t seed = 1;
   std::string out;
+  std::string noise;  // JSON text or file; empty: the domain's default noise
 };
 
 int RunSynth(const SynthRequest& request) {
@@ -40,6 +42,15 @@ int RunSynth(const SynthRequest& request) {
   synthetic::SyntheticOptions options;
   options.domain = *domain;
   options.seed = request.seed;
+  if (!request.noise.empty()) {
+    absl::StatusOr<synthetic::SyntheticNoise> noise =
+        ParseNoiseJson(request.noise, synthetic::DefaultNoise(*domain));
+    if (!noise.ok()) {
+      std::cerr << "trajbench synth: " << noise.status().message() << "\n";
+      return 2;
+    }
+    options.noise = *noise;
+  }
   const auto start = std::chrono::steady_clock::now();
   ProgressBar bar("synth " + request.domain, request.scenes);
   const absl::Status status = synthetic::WriteSyntheticDataset(
@@ -74,6 +85,10 @@ void AddSynthCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(int64_t{1}, int64_t{10'000'000}));
   synth->add_option("--seed", request->seed, "Random seed")->default_val(1);
   synth->add_option("--out", request->out, "Output directory")->required();
+  synth->add_option("--noise", request->noise,
+                    "Observation noise as JSON (or a JSON file): {\"ego\": {\"sigma_diag\", "
+                    "\"sigma_cov\"}, \"non_ego\": {\"sigma_psi\", \"b0\", \"b1\", \"b2\", "
+                    "\"sigma_c\"}}; missing fields keep the domain default");
   synth->callback([request, &exit_code] { exit_code = RunSynth(*request); });
 }
 

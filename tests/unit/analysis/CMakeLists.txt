@@ -1,0 +1,1 @@
+trajbench_unit_tests(analysis DEPS trajbench::analysis)
