@@ -1,8 +1,11 @@
 #include "server/eval/scene_scoring.h"
 
+#include <algorithm>
 #include <optional>
+#include <vector>
 
 #include "datasets/scene/status_macros.h"
+#include "server/metrics/marginal/diversity.h"
 #include "server/metrics/marginal/joint_metrics.h"
 #include "server/metrics/marginal/marginal_metrics.h"
 #include "server/metrics/marginal/stationary_postprocess.h"
@@ -41,6 +44,17 @@ absl::StatusOr<metrics::SceneMetrics> ScoreScenePrediction(const scene::Scene& s
       TRAJBENCH_ASSIGN_OR_RETURN(const metrics::SceneRealism realism,
                                  metrics::ScoreSceneRealism(log, rollouts, *options.realism));
       row = metrics::RealismToSceneMetrics(realism);
+      std::vector<int> evaluated_slots;
+      for (int agent : scene.truth.evaluated_agents) {
+        const auto slot = std::find(prediction.agents.begin(), prediction.agents.end(), agent);
+        if (slot != prediction.agents.end()) {
+          evaluated_slots.push_back(static_cast<int>(slot - prediction.agents.begin()));
+        }
+      }
+      if (const std::optional<double> diversity =
+              metrics::FinalPositionDiversity(prediction, evaluated_slots)) {
+        row.Set("diversity", *diversity);
+      }
       break;
     }
   }

@@ -4,7 +4,8 @@
 // 2. marginal: ScoreMarginal; joint: ScoreJoint; sim agents: SimAgentsLogFromScene,
 //    RolloutsFromPrediction, ScoreSceneRealism with `realism`, RealismToSceneMetrics (its
 //    min_average_displacement_error is the minimum over rollouts of the mean displacement, so no
-//    separate joint-style minSADE is computed).
+//    separate joint-style minSADE is computed), plus `diversity` (diversity.h) over the rollouts
+//    and the evaluated agents when there are >= 2 rollouts.
 // The row's scene id is the scene's. Errors (a prediction that does not fit the scene, NaN values,
 // wrong probabilities) are the metrics' InvalidArgument messages, which name the scene.
 #ifndef TRAJBENCH_SERVER_EVAL_SCENE_SCORING_H_

@@ -279,6 +279,8 @@ TEST(EvaluatorSimAgentsTest, PerfectRolloutsOnC500) {
   EXPECT_NEAR(result->metrics.at("min_average_displacement_error"), 0.0, 1e-6);
   EXPECT_NEAR(result->metrics.at("average_displacement_error"), 0.0, 1e-6);
   EXPECT_TRUE(result->metrics.count("metametric") > 0);
+  // Four identical rollouts: every pair of final positions is 0 m apart.
+  EXPECT_NEAR(result->metrics.at("diversity"), 0.0, 1e-12);
   std::remove(path.c_str());
 }
 
