@@ -87,12 +87,6 @@ std::vector<uint64_t> Delta(const std::vector<uint64_t>& values, int order) {
   return out;
 }
 
-void UndoDelta(std::vector<uint64_t>& values, int order) {
-  for (int pass = 0; pass < order; ++pass) {
-    for (size_t i = 1; i < values.size(); ++i) values[i] += values[i - 1];
-  }
-}
-
 // The kind and decimals for `values`.
 std::pair<ColumnKind, int> ChooseKind(std::span<const double> values, ColumnPrecision precision) {
   for (int decimals = 0; decimals <= kMaxDecimals; ++decimals) {
@@ -184,28 +178,31 @@ absl::StatusOr<std::vector<double>> DecodeColumn(size_t count, WireReader& in, c
   if (count > in.remaining()) {
     return in.Error(field, absl::StrCat(count, " values cannot fit in ", in.remaining(), " bytes"));
   }
+  // One pass after the varints: zigzag, the running sums of the delta order, the value.
   std::vector<uint64_t> integers(count);
   if (absl::Status read = in.ReadVarints(integers, field); !read.ok()) return read;
-  for (uint64_t& integer : integers) integer = UnZigZag(integer);
-  UndoDelta(integers, *order);
+  uint64_t first = 0;   // running sum undoing the first delta
+  uint64_t second = 0;  // running sum undoing the second delta
+  const int delta_order = *order;
+  const int decimal_places = *decimals;
+  const auto kind_of = static_cast<ColumnKind>(*kind);
   std::vector<double> values(count);
-  switch (static_cast<ColumnKind>(*kind)) {
-    case ColumnKind::kDecimal:
-      for (size_t i = 0; i < count; ++i) {
-        values[i] = FromDecimal(static_cast<int64_t>(integers[i]), *decimals);
-      }
-      break;
-    case ColumnKind::kFloat32:
-      for (size_t i = 0; i < count; ++i) {
+  for (size_t i = 0; i < count; ++i) {
+    uint64_t integer = UnZigZag(integers[i]);
+    if (delta_order >= 1) integer = first += integer;
+    if (delta_order >= 2) integer = second += integer;
+    switch (kind_of) {
+      case ColumnKind::kDecimal:
+        values[i] = FromDecimal(static_cast<int64_t>(integer), decimal_places);
+        break;
+      case ColumnKind::kFloat32:
         values[i] = static_cast<double>(
-            std::bit_cast<float>(static_cast<uint32_t>(BitsFromOrdered(integers[i], 32))));
-      }
-      break;
-    case ColumnKind::kFloat64:
-      for (size_t i = 0; i < count; ++i) {
-        values[i] = std::bit_cast<double>(BitsFromOrdered(integers[i], 64));
-      }
-      break;
+            std::bit_cast<float>(static_cast<uint32_t>(BitsFromOrdered(integer, 32))));
+        break;
+      case ColumnKind::kFloat64:
+        values[i] = std::bit_cast<double>(BitsFromOrdered(integer, 64));
+        break;
+    }
   }
   return values;
 }

@@ -93,18 +93,37 @@ absl::StatusOr<uint64_t> WireReader::ReadVarint(const char* field) {
 }
 
 absl::Status WireReader::ReadVarints(std::span<uint64_t> out, const char* field) {
+  constexpr size_t kMaxVarintBytes = 10;
+  const auto* bytes = reinterpret_cast<const uint8_t*>(data_.data());
   const size_t size = data_.size();
   for (uint64_t& value : out) {
-    uint64_t result = 0;
-    for (int shift = 0;; shift += 7) {
-      if (shift >= 64) return Error(field, "varint longer than 10 bytes");
-      if (offset_ >= size) return Error(field, "truncated varint");
-      const uint8_t byte = static_cast<uint8_t>(data_[offset_++]);
-      if (shift == 63 && byte > 1) return Error(field, "varint overflows 64 bits");
-      result |= static_cast<uint64_t>(byte & 0x7f) << shift;
-      if ((byte & 0x80) == 0) break;
+    if (size - offset_ >= kMaxVarintBytes) {
+      // At least one longest varint is left: no bounds check per byte.
+      const uint8_t* at = bytes + offset_;
+      uint64_t result = at[0] & 0x7f;
+      size_t used = 1;
+      if (at[0] >= 0x80) {
+        for (int shift = 7;; shift += 7) {
+          if (used == kMaxVarintBytes) {
+            offset_ += used;  // errors name the offset ReadVarint would have reached
+            return Error(field, "varint longer than 10 bytes");
+          }
+          const uint8_t byte = at[used++];
+          if (shift == 63 && byte > 1) {
+            offset_ += used;
+            return Error(field, "varint overflows 64 bits");
+          }
+          result |= static_cast<uint64_t>(byte & 0x7f) << shift;
+          if (byte < 0x80) break;
+        }
+      }
+      offset_ += used;
+      value = result;
+      continue;
     }
-    value = result;
+    absl::StatusOr<uint64_t> tail = ReadVarint(field);
+    if (!tail.ok()) return tail.status();
+    value = *tail;
   }
   return absl::OkStatus();
 }
