@@ -5,11 +5,14 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "google/protobuf/arena.h"
 #include "server/metrics/core/prediction.h"
 #include "server/wire/scene_codec.h"
 
 namespace trajbench::rpc {
 namespace {
+
+constexpr size_t kTaskArenaBlockBytes = 256 * 1024;
 
 std::chrono::steady_clock::time_point DeadlineFromNow(absl::Duration deadline) {
   return std::chrono::steady_clock::now() + absl::ToChronoNanoseconds(deadline);
@@ -57,14 +60,20 @@ absl::StatusOr<metrics::Prediction> RemotePredictor::Predict(
     ++tasks_sent_;
   }
 
-  trajbench::v1::RemoteServerMessage message;
-  trajbench::v1::SceneTask& task = *message.mutable_task();
+  // The task's many small sub-messages come from one arena, freed at once after sending.
+  google::protobuf::ArenaOptions arena_options;
+  arena_options.start_block_size = kTaskArenaBlockBytes;
+  arena_options.max_block_size = kTaskArenaBlockBytes;
+  google::protobuf::Arena arena(arena_options);
+  auto* message =
+      google::protobuf::Arena::CreateMessage<trajbench::v1::RemoteServerMessage>(&arena);
+  trajbench::v1::SceneTask& task = *message->mutable_task();
   task.set_sequence(sequence);
   task.set_split(split_of_(input));
   wire::EncodeSceneInput(input, *task.mutable_scene());
   wire::EncodePredictRequest(request, *task.mutable_request());
   const auto answer_deadline = DeadlineFromNow(deadline_);
-  if (!send_(message)) {
+  if (!send_(*message)) {
     Close("the stream to the client broke while sending a task");
   }
 

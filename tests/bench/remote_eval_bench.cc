@@ -1,12 +1,17 @@
 // Remote-evaluation throughput on loopback: an in-process BenchmarkServer over a synthetic
-// marginal suite (A2 ID, WO OoD, kScenes each, 41 future steps) and a trivial C++ client
-// (constant velocity from the decoded SceneInput) answering through the RemoteEvaluate stream.
-// Every scene is encoded, sent, decoded, predicted, sent back, validated and scored; the run ends
-// with the stored result. Argument: the client's max_in_flight (= the server's eval threads).
-// Reports scenes/s over wall time (target >= 1,000 on loopback).
+// marginal suite (A2 ID, WO OoD, kScenes each, 41 future steps) and a constant-velocity client in
+// the same process answering through the RemoteEvaluate stream: the trivial client (reads the
+// target agents' last state from the message) and the client library of `trajbench remote-eval`
+// (decodes and checks every scene). Every scene is read from the cache, encoded, sent, answered,
+// sent back, validated and scored; each iteration is one whole submission ending with the stored
+// result. Argument: the client's max_in_flight (= the server's eval threads).
+// Reports scenes/s over wall time (target >= 1,000 on loopback) and the CPU milliseconds per scene
+// of the whole process (server and client), which do not depend on other load on the machine.
 #include <benchmark/benchmark.h>
+#include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -79,6 +84,12 @@ const BenchSuite& Suite() {
   return *suite;
 }
 
+double ProcessCpuSeconds() {
+  timespec now{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
 // Constant velocity from the last history step: x(t) = x0 + v t, heading held.
 class ConstantVelocityClient : public predictor::Predictor {
  public:
@@ -118,26 +129,34 @@ class ConstantVelocityClient : public predictor::Predictor {
   predictor::PredictorInfo info_;
 };
 
-void BM_RemoteEvalConstantVelocity(benchmark::State& state) {
+// A server on loopback over the bench suite with a fresh database, and a token for it.
+struct BenchServer {
+  std::unique_ptr<rpc::BenchmarkServer> server;
+  std::unique_ptr<trajbench::v1::Benchmark::Stub> stub;
+  std::string token;
+  std::string error;  // non-empty: starting failed
+};
+
+BenchServer StartServer(const std::string& db_name) {
+  BenchServer out;
   const BenchSuite& suite = Suite();
   if (suite.dir.empty()) {
-    state.SkipWithError(suite.error.c_str());
-    return;
+    out.error = suite.error;
+    return out;
   }
-  const std::string db = absl::StrCat(suite.dir, "/server_", state.range(0), ".db");
-  std::string token;
+  const std::string db = absl::StrCat(suite.dir, "/", db_name);
   {
     absl::StatusOr<std::unique_ptr<store::Store>> store = store::Store::Open(db);
     if (!store.ok()) {
-      state.SkipWithError(std::string(store.status().message()).c_str());
-      return;
+      out.error = std::string(store.status().message());
+      return out;
     }
     absl::StatusOr<std::string> created = (*store)->CreateToken("bench", "bench", rpc::NowUnixMs());
     if (!created.ok()) {
-      state.SkipWithError(std::string(created.status().message()).c_str());
-      return;
+      out.error = std::string(created.status().message());
+      return out;
     }
-    token = *created;
+    out.token = *created;
   }
   rpc::ServerOptions options;
   options.config_path = suite.dir + "/suites.json";
@@ -148,35 +167,133 @@ void BM_RemoteEvalConstantVelocity(benchmark::State& state) {
   absl::StatusOr<std::unique_ptr<rpc::BenchmarkServer>> server =
       rpc::BenchmarkServer::Start(options);
   if (!server.ok()) {
-    state.SkipWithError(std::string(server.status().message()).c_str());
+    out.error = std::string(server.status().message());
+    return out;
+  }
+  out.server = *std::move(server);
+  out.stub = trajbench::v1::Benchmark::NewStub(
+      cli::OpenServerChannel(absl::StrCat("127.0.0.1:", out.server->port())));
+  return out;
+}
+
+void ReportCounters(benchmark::State& state, int64_t scenes, double cpu_seconds) {
+  state.counters["scenes"] = static_cast<double>(scenes);
+  // Server and client together, every thread: the load-independent cost of one scene.
+  state.counters["cpu_ms/scene"] =
+      1e3 * cpu_seconds / static_cast<double>(std::max<int64_t>(1, state.iterations() * scenes));
+  state.counters["scenes/s"] = benchmark::Counter(static_cast<double>(state.iterations() * scenes),
+                                                  benchmark::Counter::kIsRate);
+}
+
+// The `trajbench remote-eval` client library (cli::RunRemoteEvaluation): every task decoded into
+// the scene model and checked, the model called through the Predictor interface.
+void BM_RemoteEvalClientLibrary(benchmark::State& state) {
+  BenchServer bench = StartServer(absl::StrCat("library_", state.range(0), ".db"));
+  if (!bench.error.empty()) {
+    state.SkipWithError(bench.error.c_str());
     return;
   }
-  std::unique_ptr<trajbench::v1::Benchmark::Stub> stub = trajbench::v1::Benchmark::NewStub(
-      cli::OpenServerChannel(absl::StrCat("127.0.0.1:", (*server)->port())));
   ConstantVelocityClient model;
   cli::RemoteEvalSettings settings;
-  settings.token = token;
+  settings.token = bench.token;
   settings.start.set_suite(kSuite);
   settings.start.set_name("bench");
   settings.start.set_max_in_flight(static_cast<int>(state.range(0)));
   settings.threads = 2;
   int64_t scenes = 0;
+  const double cpu_before = ProcessCpuSeconds();
   for (auto _ : state) {
-    const cli::RemoteEvalOutcome outcome = cli::RunRemoteEvaluation(*stub, model, settings);
+    const cli::RemoteEvalOutcome outcome = cli::RunRemoteEvaluation(*bench.stub, model, settings);
     if (!outcome.status.ok() || !outcome.result.has_value()) {
       state.SkipWithError(cli::GrpcStatusText(outcome.status).c_str());
       return;
     }
     scenes = outcome.tasks;
   }
-  state.counters["scenes"] = static_cast<double>(scenes);
-  state.counters["scenes/s"] = benchmark::Counter(static_cast<double>(state.iterations() * scenes),
-                                                  benchmark::Counter::kIsRate);
-  (*server)->Shutdown();
+  ReportCounters(state, scenes, ProcessCpuSeconds() - cpu_before);
+  bench.server->Shutdown();
 }
-BENCHMARK(BM_RemoteEvalConstantVelocity)
+
+// The trivial client: answers each task on the reading thread straight from the message (the
+// target agents' last position and velocity, constant velocity), decoding nothing else, so the
+// figure is the server's.
+void BM_RemoteEvalTrivialClient(benchmark::State& state) {
+  BenchServer bench = StartServer(absl::StrCat("trivial_", state.range(0), ".db"));
+  if (!bench.error.empty()) {
+    state.SkipWithError(bench.error.c_str());
+    return;
+  }
+  int64_t scenes = 0;
+  const double cpu_before = ProcessCpuSeconds();
+  for (auto _ : state) {
+    grpc::ClientContext context;
+    cli::AddBearerToken(context, bench.token);
+    auto stream = bench.stub->RemoteEvaluate(&context);
+    trajbench::v1::RemoteClientMessage start;
+    start.mutable_start()->set_suite(kSuite);
+    start.mutable_start()->set_name("bench-trivial");
+    start.mutable_start()->set_max_in_flight(static_cast<int>(state.range(0)));
+    stream->Write(start);
+    trajbench::v1::RemoteServerMessage message;
+    trajbench::v1::RemoteClientMessage answer;
+    int64_t tasks = 0;
+    bool finished = false;
+    while (stream->Read(&message)) {
+      if (message.has_result()) {
+        finished = true;
+        break;
+      }
+      if (!message.has_task()) continue;
+      ++tasks;
+      const trajbench::v1::SceneTask& task = message.task();
+      const trajbench::v1::SceneInput& scene = task.scene();
+      const trajbench::v1::PredictRequest& request = task.request();
+      trajbench::v1::ScenePrediction& prediction = *answer.mutable_prediction();
+      prediction.set_sequence(task.sequence());
+      trajbench::v1::Prediction& values = *prediction.mutable_prediction();
+      values.Clear();
+      values.set_num_modes(1);
+      values.set_num_steps(request.horizon_steps());
+      values.add_probabilities(1.0);
+      const int last = scene.num_history_steps() - 1;
+      for (const int agent : request.output_agents()) {
+        values.add_agents(agent);
+        const trajbench::v1::AgentHistory& history = scene.agents(agent);
+        const double x = history.positions(2 * last);
+        const double y = history.positions(2 * last + 1);
+        const double vx = history.velocities(2 * last);
+        const double vy = history.velocities(2 * last + 1);
+        for (int step = 1; step <= request.horizon_steps(); ++step) {
+          const double t = step * request.dt();
+          values.add_values(x + vx * t);
+          values.add_values(y + vy * t);
+          values.add_values(history.headings(last));
+        }
+      }
+      stream->Write(answer);
+    }
+    stream->WritesDone();
+    while (stream->Read(&message)) {
+    }
+    const grpc::Status status = stream->Finish();
+    if (!finished || !status.ok()) {
+      state.SkipWithError(cli::GrpcStatusText(status).c_str());
+      return;
+    }
+    scenes = tasks;
+  }
+  ReportCounters(state, scenes, ProcessCpuSeconds() - cpu_before);
+  bench.server->Shutdown();
+}
+
+BENCHMARK(BM_RemoteEvalTrivialClient)
     ->ArgNames({"max_in_flight"})
     ->Arg(4)
+    ->Arg(16)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_RemoteEvalClientLibrary)
+    ->ArgNames({"max_in_flight"})
     ->Arg(16)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
