@@ -32,10 +32,17 @@ std::string ModelName(const v1::LeaderboardRow& row) {
   return row.version().empty() ? row.name() : absl::StrCat(row.name(), " ", row.version());
 }
 
-std::vector<std::string> Header(const std::vector<std::string>& metrics) {
+// The per-metric columns: ID, OoD, Delta and Delta %, or ID alone for an ID-only suite.
+std::vector<const char*> MetricColumnSuffixes(const v1::Leaderboard& board) {
+  if (board.ood_split().empty()) return {" ID"};
+  return {" ID", " OoD", " Delta", " Delta %"};
+}
+
+std::vector<std::string> Header(const v1::Leaderboard& board,
+                                const std::vector<std::string>& metrics) {
   std::vector<std::string> header = {"rank", "model", "user", "trained on"};
   for (const std::string& metric : metrics) {
-    for (const char* column : {" ID", " OoD", " Delta", " Delta %"}) {
+    for (const char* column : MetricColumnSuffixes(board)) {
       header.push_back(absl::StrCat(metric, column));
     }
   }
@@ -44,8 +51,9 @@ std::vector<std::string> Header(const std::vector<std::string>& metrics) {
 }
 
 // One row's cells; `with_intervals` appends the ID and OoD intervals (Markdown).
-std::vector<std::string> RowCells(const v1::LeaderboardRow& row,
+std::vector<std::string> RowCells(const v1::Leaderboard& board, const v1::LeaderboardRow& row,
                                   const std::vector<std::string>& metrics, bool with_intervals) {
+  const size_t per_metric = MetricColumnSuffixes(board).size();
   std::vector<std::string> cells = {absl::StrCat(row.rank()), ModelName(row), row.user(),
                                     row.trained_on()};
   auto with_interval = [with_intervals](const v1::MetricValue& value) {
@@ -56,10 +64,11 @@ std::vector<std::string> RowCells(const v1::LeaderboardRow& row,
   for (const std::string& metric : metrics) {
     const v1::LeaderboardCell* cell = FindCell(row, metric);
     if (cell == nullptr) {
-      cells.insert(cells.end(), 4, "-");
+      cells.insert(cells.end(), per_metric, "-");
       continue;
     }
     cells.push_back(with_interval(cell->id()));
+    if (per_metric == 1) continue;
     cells.push_back(with_interval(cell->ood()));
     cells.push_back(FormatDelta(cell->delta()));
     cells.push_back(FormatPercent(cell->delta_percent()));
@@ -101,20 +110,25 @@ nlohmann::ordered_json JsonNumber(double value) {
 
 std::string LeaderboardToTable(const v1::Leaderboard& board) {
   const std::vector<std::string> metrics = MetricColumns(board);
-  TextTable table(Header(metrics));
+  TextTable table(Header(board, metrics));
   table.AlignRight(0);
-  for (size_t column = 4; column < 4 + 4 * metrics.size() + 3; ++column) table.AlignRight(column);
-  for (const v1::LeaderboardRow& row : board.rows()) table.AddRow(RowCells(row, metrics, false));
+  const size_t columns = 4 + MetricColumnSuffixes(board).size() * metrics.size() + 3;
+  for (size_t column = 4; column < columns; ++column) table.AlignRight(column);
+  for (const v1::LeaderboardRow& row : board.rows()) {
+    table.AddRow(RowCells(board, row, metrics, false));
+  }
   return absl::StrCat(Caption(board), table.Render());
 }
 
 std::string LeaderboardToMarkdown(const v1::Leaderboard& board) {
   const std::vector<std::string> metrics = MetricColumns(board);
   std::vector<std::vector<std::string>> rows;
-  for (const v1::LeaderboardRow& row : board.rows()) rows.push_back(RowCells(row, metrics, true));
+  for (const v1::LeaderboardRow& row : board.rows()) {
+    rows.push_back(RowCells(board, row, metrics, true));
+  }
   return absl::StrCat("**", board.suite(), "**, ranked by `", board.metric(), "` (", board.order(),
                       "), ", board.rows_size(), " of ", board.total(), " finished submissions\n\n",
-                      MarkdownTable(Header(metrics), rows));
+                      MarkdownTable(Header(board, metrics), rows));
 }
 
 nlohmann::ordered_json LeaderboardToJson(const v1::Leaderboard& board) {
@@ -143,11 +157,8 @@ nlohmann::ordered_json LeaderboardToJson(const v1::Leaderboard& board) {
                     {"ranked_value", JsonNumber(row.ranked_value())},
                     {"metrics", std::move(metrics)}});
   }
-  return {{"suite", board.suite()},
-          {"metric", board.metric()},
-          {"order", board.order()},
-          {"total", board.total()},
-          {"rows", std::move(rows)}};
+  return {{"suite", board.suite()}, {"metric", board.metric()},       {"order", board.order()},
+          {"total", board.total()}, {"ood_split", board.ood_split()}, {"rows", std::move(rows)}};
 }
 
 }  // namespace trajbench::cli

@@ -1,11 +1,12 @@
 // The `leaderboard` command's renderings of a Leaderboard reply.
 //
 // Columns, in every format: rank, model ("name version"), user, trained on, then for each suite
-// metric (the rows' cells, in the suite's order) ID, OoD, Delta (OoD - ID) and Delta %, then
-// params and the inference time p50 / p95 in ms. The Markdown table adds the 95 % intervals of ID
-// and OoD as "[lo, hi]". The JSON document:
+// metric (the rows' cells, in the suite's order) ID, OoD, Delta (OoD - ID) and Delta % (ID alone
+// for an ID-only suite: empty ood_split), then params and the inference time p50 / p95 in ms. The
+// Markdown table adds the 95 % intervals of ID and OoD as "[lo, hi]". The JSON document:
 //   {"suite", "metric" (the ranking metric "<split>.<metric>"), "order" ("asc" | "desc"),
-//    "total" (finished submissions of the suite), "rows": [{
+//    "total" (finished submissions of the suite), "ood_split" ("" for an ID-only suite;
+//    its ood values are null), "rows": [{
 //      "rank", "submission_id", "name", "version", "user", "trained_on",
 //      "kind" ("plugin" | "remote"), "parameter_count", "predict_ms_p50", "predict_ms_p95",
 //      "finished_unix_ms", "ranked_value",

@@ -47,6 +47,11 @@ absl::StatusOr<Ranking> ParseRanking(const suites::SuiteConfig& suite, const std
         absl::StrCat("metric: scope '", ranking.scope, "' of '", text,
                      "' is unknown, 'id', 'ood', 'delta' or 'delta_percent' expected"));
   }
+  if (!suite.has_ood() && ranking.scope != "id") {
+    return absl::InvalidArgumentError(absl::StrCat("metric: suite ", suite.name,
+                                                   " has no OoD split, so no '", ranking.scope,
+                                                   "' values; rank by id.<metric>"));
+  }
   const std::vector<std::string> columns = ColumnNames(suite);
   if (std::find(columns.begin(), columns.end(), ranking.metric) == columns.end()) {
     return absl::InvalidArgumentError(
@@ -94,9 +99,16 @@ void FillRow(const store::LeaderboardEntry& entry, const std::vector<std::string
     const store::MetricRow* ood = find("ood", column);
     const store::MetricRow* delta = find("delta", column);
     const store::MetricRow* percent = find("delta_percent", column);
-    if (id != nullptr) FillValue(*id, column, *cell->mutable_id());
-    if (ood != nullptr) FillValue(*ood, column, *cell->mutable_ood());
+    // A value the submission does not have (no OoD split in an ID-only suite) is NaN, not 0.
     const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& [row, out] : {std::pair{id, cell->mutable_id()}, {ood, cell->mutable_ood()}}) {
+      if (row != nullptr) {
+        FillValue(*row, column, *out);
+      } else {
+        out->set_name(column);
+        out->set_value(nan);
+      }
+    }
     cell->set_delta(delta != nullptr ? delta->value : nan);
     cell->set_delta_percent(percent != nullptr ? percent->value : nan);
   }
@@ -121,6 +133,7 @@ absl::StatusOr<trajbench::v1::Leaderboard> BuildLeaderboard(
   board.set_metric(absl::StrCat(ranking.scope, ".", ranking.metric));
   board.set_order(query.ascending ? "asc" : "desc");
   board.set_total(page.total);
+  board.set_ood_split(suite.has_ood() ? suite.ood.name : "");
   const std::vector<std::string> columns = ColumnNames(suite);
   int32_t rank = query.offset + 1;
   for (const store::LeaderboardEntry& entry : page.entries) {

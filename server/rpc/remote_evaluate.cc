@@ -16,7 +16,6 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "datasets/cache/scene_cache_reader.h"
-#include "server/eval/eval_options.h"
 #include "server/rpc/auth.h"
 #include "server/rpc/grpc_status.h"
 #include "server/rpc/plugin_scheduler.h"
@@ -24,6 +23,7 @@
 #include "server/rpc/remote_predictor.h"
 #include "server/rpc/request_validation.h"
 #include "server/rpc/submission_message.h"
+#include "server/rpc/suite_message.h"
 #include "server/suites/suite_run.h"
 
 namespace trajbench::rpc {
@@ -72,23 +72,6 @@ absl::StatusOr<std::unordered_set<std::string>> SceneIds(const std::string& cach
   std::unordered_set<std::string> ids;
   for (int64_t i = 0; i < (*reader)->size(); ++i) ids.insert((*reader)->scene_id(i));
   return ids;
-}
-
-void FillSuiteMessage(const suites::SuiteConfig& suite, int64_t scenes_id, int64_t scenes_ood,
-                      trajbench::v1::Suite& out) {
-  out.set_name(suite.name);
-  out.set_description(suite.description);
-  out.set_task(ToProtoTask(suite.task));
-  out.set_horizon_steps(suite.horizon_steps);
-  out.set_id_split(suite.id.name);
-  out.set_ood_split(suite.ood.name);
-  out.set_headline_metric(absl::StrCat(suite.headline_scope, ".", suite.headline_metric));
-  out.set_order(suite.ascending ? "asc" : "desc");
-  for (const std::string& metric : suite.metrics) out.add_metrics(metric);
-  for (const eval::SubsetKind subset : suite.subsets) out.add_subsets(eval::SubsetKindName(subset));
-  out.set_num_modes(suite.num_modes);
-  out.set_scenes_id(static_cast<int32_t>(scenes_id));
-  out.set_scenes_ood(static_cast<int32_t>(scenes_ood));
 }
 
 void FillProgressMessage(int64_t id, const ProgressSnapshot& snapshot,
@@ -382,7 +365,8 @@ grpc::Status HandleRemoteEvaluate(const ServerState& state, grpc::ServerContext&
     return Invalid(absl::StrCat("start.suite: unknown suite '", start.suite(), "'"));
   }
   absl::StatusOr<std::unordered_set<std::string>> id_scenes = SceneIds(suite->id.cache_path);
-  absl::StatusOr<std::unordered_set<std::string>> ood_scenes = SceneIds(suite->ood.cache_path);
+  absl::StatusOr<std::unordered_set<std::string>> ood_scenes =
+      suite->has_ood() ? SceneIds(suite->ood.cache_path) : std::unordered_set<std::string>{};
   if (!id_scenes.ok() || !ood_scenes.ok()) {
     return grpc::Status(
         grpc::StatusCode::INTERNAL,

@@ -8,7 +8,6 @@
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
 #include "datasets/cache/scene_cache_reader.h"
-#include "server/eval/eval_options.h"
 #include "server/plugin_host/plugin_host.h"
 #include "server/rpc/auth.h"
 #include "server/rpc/grpc_status.h"
@@ -19,6 +18,7 @@
 #include "server/rpc/request_validation.h"
 #include "server/rpc/score_submission.h"
 #include "server/rpc/submission_message.h"
+#include "server/rpc/suite_message.h"
 
 namespace trajbench::rpc {
 namespace {
@@ -29,25 +29,6 @@ int32_t CacheSize(const std::string& path) {
   absl::StatusOr<std::unique_ptr<cache::SceneCacheReader>> reader =
       cache::SceneCacheReader::Open(path);
   return reader.ok() ? static_cast<int32_t>((*reader)->size()) : 0;
-}
-
-void FillSuite(const suites::SuiteConfig& suite, std::pair<int32_t, int32_t> counts,
-               trajbench::v1::Suite& out) {
-  out.set_name(suite.name);
-  out.set_description(suite.description);
-  out.set_task(ToProtoTask(suite.task));
-  out.set_horizon_steps(suite.horizon_steps);
-  out.set_id_split(suite.id.name);
-  out.set_ood_split(suite.ood.name);
-  out.set_headline_metric(absl::StrCat(suite.headline_scope, ".", suite.headline_metric));
-  out.set_order(suite.ascending ? "asc" : "desc");
-  for (const std::string& metric : suite.metrics) out.add_metrics(metric);
-  for (const eval::SubsetKind subset : suite.subsets) {
-    out.add_subsets(eval::SubsetKindName(subset));
-  }
-  out.set_num_modes(suite.num_modes);
-  out.set_scenes_id(counts.first);
-  out.set_scenes_ood(counts.second);
 }
 
 void FillProgress(int64_t id, const ProgressSnapshot& snapshot,
@@ -78,7 +59,8 @@ grpc::Status StoreError(const absl::Status& status) {
 BenchmarkService::BenchmarkService(ServerState state, PluginScheduler* scheduler)
     : state_(state), scheduler_(scheduler) {
   for (const suites::SuiteConfig& suite : state_.config->suites) {
-    scene_counts_[suite.name] = {CacheSize(suite.id.cache_path), CacheSize(suite.ood.cache_path)};
+    scene_counts_[suite.name] = {CacheSize(suite.id.cache_path),
+                                 suite.has_ood() ? CacheSize(suite.ood.cache_path) : 0};
   }
 }
 
@@ -87,9 +69,9 @@ grpc::Status BenchmarkService::ListSuites(grpc::ServerContext*,
                                           trajbench::v1::ListSuitesResponse* response) {
   for (const suites::SuiteConfig& suite : state_.config->suites) {
     const auto counts = scene_counts_.find(suite.name);
-    FillSuite(suite,
-              counts == scene_counts_.end() ? std::pair<int32_t, int32_t>{0, 0} : counts->second,
-              *response->add_suites());
+    const std::pair<int32_t, int32_t> scenes =
+        counts == scene_counts_.end() ? std::pair<int32_t, int32_t>{0, 0} : counts->second;
+    FillSuiteMessage(suite, scenes.first, scenes.second, *response->add_suites());
   }
   return grpc::Status::OK;
 }

@@ -241,8 +241,14 @@ absl::StatusOr<SuiteConfig> ParseSuite(const json& object, size_t index,
                              fields.Integer("memory_limit_mb", false, 4096, 1, int64_t{1} << 24));
   TRAJBENCH_ASSIGN_OR_RETURN(
       suite.id, ParseSplit(fields, "id", where, base, suite.task, suite.horizon_steps));
-  TRAJBENCH_ASSIGN_OR_RETURN(
-      suite.ood, ParseSplit(fields, "ood", where, base, suite.task, suite.horizon_steps));
+  if (object.contains("ood")) {
+    TRAJBENCH_ASSIGN_OR_RETURN(
+        suite.ood, ParseSplit(fields, "ood", where, base, suite.task, suite.horizon_steps));
+  } else if (suite.headline_scope != "id") {
+    return fields.Error("metric", absl::StrCat("'", headline,
+                                               "' needs an 'ood' split; a suite without one "
+                                               "ranks by id.<metric>"));
+  }
   return suite;
 }
 
@@ -344,13 +350,12 @@ absl::StatusOr<ServerConfig> LoadServerConfig(const std::string& path) {
 std::string SuiteConfigToJson(const SuiteConfig& suite) {
   json subsets = json::array();
   for (const eval::SubsetKind kind : suite.subsets) subsets.push_back(eval::SubsetKindName(kind));
-  const json object = {
+  json object = {
       {"name", suite.name},
       {"description", suite.description},
       {"task", homogenize::TaskName(suite.task)},
       {"horizon_steps", suite.horizon_steps},
       {"id", {{"name", suite.id.name}, {"cache", suite.id.cache_path}}},
-      {"ood", {{"name", suite.ood.name}, {"cache", suite.ood.cache_path}}},
       {"metric", absl::StrCat(suite.headline_scope, ".", suite.headline_metric)},
       {"order", suite.ascending ? "asc" : "desc"},
       {"metrics", suite.metrics},
@@ -361,6 +366,9 @@ std::string SuiteConfigToJson(const SuiteConfig& suite) {
       {"deadline_ms", suite.deadline_ms},
       {"memory_limit_mb", suite.memory_limit_mb},
   };
+  if (suite.has_ood()) {
+    object["ood"] = {{"name", suite.ood.name}, {"cache", suite.ood.cache_path}};
+  }
   return object.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 

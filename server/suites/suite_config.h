@@ -7,7 +7,8 @@
 //     "name": "a2-to-wo-marginal", "description": "...",
 //     "task": "marginal", "horizon_steps": 41,
 //     "id":  {"name": "a2-val", "cache": "a2_val_marginal.cache"},
-//     "ood": {"name": "wo-val", "cache": "wo_val_marginal.cache"},
+//     "ood": {"name": "wo-val", "cache": "wo_val_marginal.cache"},   optional (an ID-only suite
+//                                              ranks by "id.<metric>" and has no deltas)
 //     "metric": "ood.minFDE6", "order": "asc",
 //     "metrics": ["minADE6", "minFDE6", "MR6"],
 //     "subsets": ["all"],                      optional, default ["all"]
@@ -44,7 +45,8 @@ struct SuiteConfig {
   homogenize::Task task = homogenize::Task::kMarginal;
   int horizon_steps = 0;
   SuiteSplit id;
-  SuiteSplit ood;
+  SuiteSplit ood;  // empty in an ID-only suite
+  bool has_ood() const { return !ood.cache_path.empty(); }
   std::string headline_scope = "ood";  // "id", "ood" or "delta"
   std::string headline_metric;         // e.g. "minFDE6"
   bool ascending = true;

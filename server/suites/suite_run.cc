@@ -164,9 +164,10 @@ std::vector<store::SceneRow> SceneRows(const eval::EvalResult& result) {
 absl::StatusOr<store::SubmissionResults> RunSuite(const SuiteConfig& suite,
                                                   predictor::Predictor& predictor,
                                                   const SuiteRunOptions& options) {
+  std::vector<std::pair<std::string, const SuiteSplit*>> splits = {{"id", &suite.id}};
+  if (suite.has_ood()) splits.emplace_back("ood", &suite.ood);
   std::vector<SplitRun> runs;
-  for (const auto& [scope, split] :
-       {std::pair<std::string, const SuiteSplit*>{"id", &suite.id}, {"ood", &suite.ood}}) {
+  for (const auto& [scope, split] : splits) {
     absl::StatusOr<std::unique_ptr<cache::SceneCacheReader>> reader =
         cache::SceneCacheReader::Open(split->cache_path);
     if (!reader.ok()) {
@@ -226,13 +227,14 @@ absl::StatusOr<store::SubmissionResults> RunSuite(const SuiteConfig& suite,
     AddScopeRows(runs[i].scope, runs[i].subset, results[i], out.metrics);
     for (const auto& [scene_id, ms] : results[i].predict_ms) every_call.push_back(ms);
   }
-  // Runs are ordered: the ID subsets, then the OoD subsets in the same order.
+  // Runs are ordered: the ID subsets, then the OoD subsets (if any) in the same order.
   const size_t subsets = suite.subsets.size();
   for (size_t s = 0; s < subsets; ++s) {
-    eval::EvalComparison comparison =
+    if (suite.subsets[s] == eval::SubsetKind::kAll) out.scenes = SceneRows(results[s]);
+    if (!suite.has_ood()) continue;
+    const eval::EvalComparison comparison =
         eval::CompareRuns(std::move(results[s]), std::move(results[subsets + s]));
     AddDeltaRows(suite.subsets[s], comparison, out.metrics);
-    if (suite.subsets[s] == eval::SubsetKind::kAll) out.scenes = SceneRows(comparison.id);
   }
   out.predict_ms_p50 = NearestRank(every_call, 0.50);
   out.predict_ms_p95 = NearestRank(every_call, 0.95);

@@ -1,9 +1,9 @@
-// RunSuite: one predictor through every split of a suite — ID then OoD, each subset of the suite
-// — with the options of a local `trajbench eval` (eval_options.h defaults, the suite's horizon,
-// modes and seed, failure policy kCountFailed), and the runs turned into store rows: a
-// SplitSummary per (scope, subset), MetricRow values with their intervals per scope, the deltas
-// (ood - id, and percent) of every metric both scopes have, the ID split's per-scene rows (subset
-// all), and the inference-time percentiles over every call.
+// RunSuite: one predictor through every split of a suite — ID then OoD (an ID-only suite has no
+// OoD runs and no deltas), each subset of the suite — with the options of a local `trajbench eval`
+// (eval_options.h defaults, the suite's horizon, modes and seed, failure policy kCountFailed), and
+// the runs turned into store rows: a SplitSummary per (scope, subset), MetricRow values with their
+// intervals per scope, the deltas (ood - id, and percent) of every metric both scopes have, the ID
+// split's per-scene rows (subset all), and the inference-time percentiles over every call.
 //
 // The same function serves plugin submissions (a sandboxed plugin_host predictor) and remote
 // evaluations (a predictor that forwards to the client), so both give the numbers `trajbench

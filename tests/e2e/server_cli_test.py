@@ -1,7 +1,7 @@
 """End to end: the benchmark server and its command-line clients on loopback.
 
 Synthesizes and imports small A2 and WO caches, writes a suites configuration (a marginal, a joint
-and a sim-agents suite, ID = A2, OoD = WO), starts `trajbench serve` on 127.0.0.1 port 0, creates
+and a sim-agents suite, ID = A2, OoD = WO, and an ID-only A2 suite at 6 s), starts `trajbench serve` on 127.0.0.1 port 0, creates
 tokens with `trajbench admin`, then: submits every bundled baseline with `trajbench submit --wait`,
 reads the leaderboards and the submissions with `trajbench leaderboard` and `trajbench status`,
 checks that the server's numbers for constant velocity are exactly those of a local `trajbench
@@ -33,6 +33,8 @@ TOKEN = None       # a valid token of user "alice"
 COMMANDS = {}      # command name -> available
 
 MARGINAL = "a2-to-wo-marginal"
+ID_ONLY = "a2-marginal-6s"  # A2 alone at 6 s: WO scenes have no 6 s futures
+ID_ONLY_HORIZON = 60
 JOINT = "a2-to-wo-joint"
 SIM_AGENTS = "a2-to-wo-sim-agents"
 SUITE_METRICS = {
@@ -71,6 +73,10 @@ def cache(domain, task):
     return os.path.join(ARGS.work, f"{domain}_val_{task}.cache")
 
 
+def id_only_cache():
+    return os.path.join(ARGS.work, "a2_val_marginal_6s.cache")
+
+
 def suites_config():
     suites = []
     for name, task in SUITE_TASKS.items():
@@ -87,6 +93,12 @@ def suites_config():
         if task == "sim-agents":
             suite["num_modes"] = 32
         suites.append(suite)
+    suites.append({
+        "name": ID_ONLY, "description": "marginal at 6 s on A2 only (e2e test)",
+        "task": "marginal", "horizon_steps": ID_ONLY_HORIZON,
+        "id": {"name": "a2-val", "cache": os.path.basename(id_only_cache())},
+        "metric": "id.minFDE6", "metrics": SUITE_METRICS[MARGINAL], "deadline_ms": 30000,
+    })
     return {"suites": suites}
 
 
@@ -142,6 +154,9 @@ def setUpModule():
         for task in ("marginal", "joint", "sim-agents"):
             run(ARGS.trajbench, "import", "--dataset", domain, "--raw", raw, "--task", task,
                 "--horizon", HORIZON, "--threads", 2, "--out", cache(domain, task), expect=0)
+    run(ARGS.trajbench, "import", "--dataset", "a2", "--raw", os.path.join(ARGS.work, "raw", "a2"),
+        "--task", "marginal", "--horizon", ID_ONLY_HORIZON, "--threads", 2, "--out",
+        id_only_cache(), expect=0)
     with open(os.path.join(ARGS.work, "suites.json"), "w") as config:
         json.dump(suites_config(), config, indent=2)
     TOKEN = admin("create", "--user", "alice").stdout.strip()
@@ -341,14 +356,43 @@ class ServerCli(unittest.TestCase):
                 self.assertAlmostEqual(got[metric], expected[metric], places=9,
                                        msg=f"{split} {metric}")
 
-    def test_08_unreachable_server_exits_3(self):
+    def test_08_id_only_suite_has_id_columns_only(self):
+        self.require("submit", "leaderboard")
+        result = run(ARGS.trajbench, "submit", "--server", ADDRESS, "--token", TOKEN, "--plugin",
+                     plugin("constant_velocity"), "--suite", ID_ONLY, "--trained-on", "a2-train",
+                     "--wait", "--json", expect=0)
+        document = json.loads(result.stdout)
+        self.assertEqual(document["status"], "finished")
+        self.assertEqual(list(document["results"]), ["id"])
+        local = json.loads(run(ARGS.trajbench, "eval", "--plugin", plugin("constant_velocity"),
+                               "--data", id_only_cache(), "--threads", 2, "--format", "json",
+                               expect=0).stdout)
+        self.assertEqual(document["results"]["id"]["scenes"], local["scenes"])
+        for metric in SUITE_METRICS[MARGINAL]:
+            self.assertEqual(document["results"]["id"]["metrics"][metric],
+                             local["metrics"][metric], metric)
+        board = json.loads(self.leaderboard(ID_ONLY, "--json").stdout)
+        self.assertEqual(board["metric"], "id.minFDE6")
+        self.assertEqual(board["ood_split"], "")
+        row = [r for r in board["rows"] if r["submission_id"] == document["id"]][0]
+        self.assertEqual(row["ranked_value"], local["metrics"]["minFDE6"])
+        for cell in row["metrics"].values():
+            self.assertIsNone(cell["ood"])
+            self.assertIsNone(cell["delta"])
+        table = self.leaderboard(ID_ONLY).stdout
+        self.assertIn("minFDE6 ID", table)
+        self.assertNotIn("OoD", table)
+        refused = self.leaderboard(ID_ONLY, "--metric", "ood.minFDE6", expect=3)
+        self.assertIn("INVALID_ARGUMENT", refused.stderr)
+
+    def test_09_unreachable_server_exits_3(self):
         self.require("leaderboard")
         # Port 1 on loopback: nothing listens there.
         result = run(ARGS.trajbench, "leaderboard", "--server", "127.0.0.1:1", "--suite",
                      MARGINAL, expect=3)
         self.assertIn("UNAVAILABLE", result.stderr)
 
-    def test_09_sigterm_stops_the_server_with_exit_0(self):
+    def test_10_sigterm_stops_the_server_with_exit_0(self):
         SERVER.send_signal(signal.SIGTERM)
         self.assertEqual(SERVER.wait(timeout=120), 0)
 

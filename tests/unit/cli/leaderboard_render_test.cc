@@ -30,6 +30,7 @@ v1::Leaderboard TwoRowBoard() {
   board.set_metric("ood.minFDE6");
   board.set_order("asc");
   board.set_total(7);
+  board.set_ood_split("wo-val");
   v1::LeaderboardRow* first = board.add_rows();
   first->set_rank(1);
   first->set_submission_id(12);
@@ -121,6 +122,7 @@ TEST(LeaderboardToJsonTest, DocumentedKeysAndNullForNonFinite) {
   EXPECT_EQ(json["metric"], "ood.minFDE6");
   EXPECT_EQ(json["order"], "asc");
   EXPECT_EQ(json["total"], 7);
+  EXPECT_EQ(json["ood_split"], "wo-val");
   ASSERT_EQ(json["rows"].size(), 2u);
   const nlohmann::ordered_json& first = json["rows"][0];
   EXPECT_EQ(first["rank"], 1);
@@ -142,6 +144,26 @@ TEST(LeaderboardToJsonTest, DocumentedKeysAndNullForNonFinite) {
   EXPECT_EQ(json["rows"][1]["kind"], "remote");
   EXPECT_TRUE(second["delta_percent"].is_null());
   EXPECT_TRUE(second["id_ci95"].is_null());
+}
+
+// An ID-only suite (no ood_split): one column per metric, the ID value; no OoD, no deltas.
+TEST(LeaderboardToTableTest, IdOnlySuiteShowsTheIdColumnAlone) {
+  v1::Leaderboard board = TwoRowBoard();
+  board.set_metric("id.minFDE6");
+  board.clear_ood_split();
+  const std::vector<std::string> lines =
+      absl::StrSplit(LeaderboardToTable(board), '\n', absl::SkipEmpty());
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(Cells(lines[1]),
+            (std::vector<std::string>{"rank", "model", "user", "trained on", "minFDE6 ID", "params",
+                                      "ms p50", "ms p95"}));
+  EXPECT_EQ(Cells(lines[3]), (std::vector<std::string>{"1", "lane_follow 1.0", "alice", "a2-train",
+                                                       "1.0000", "42", "0.100", "0.250"}));
+  const std::vector<std::string> markdown =
+      absl::StrSplit(LeaderboardToMarkdown(board), '\n', absl::SkipEmpty());
+  EXPECT_EQ(markdown[1],
+            "| rank | model | user | trained on | minFDE6 ID | params | ms p50 | ms p95 |");
+  EXPECT_EQ(LeaderboardToJson(board)["ood_split"], "");
 }
 
 TEST(LeaderboardToTableTest, EmptyBoardHasHeaderOnly) {

@@ -193,6 +193,29 @@ TEST_F(SuiteConfigTest, EachBadFieldIsNamed) {
   }
 }
 
+// A suite without "ood" is ID-only: it must rank by an ID value, and says it has no OoD split.
+TEST_F(SuiteConfigTest, IdOnlySuiteRanksByIdAndOmitsTheOodSplit) {
+  json suite = GoodSuite();
+  suite.erase("ood");
+  suite["name"] = "a2-marginal-6s";
+  suite["metric"] = "id.minFDE6";
+  absl::StatusOr<ServerConfig> config = LoadServerConfig(Write(json{{"suites", {suite}}}));
+  ASSERT_TRUE(config.ok()) << config.status();
+  const SuiteConfig& loaded = config->suites.at(0);
+  EXPECT_FALSE(loaded.has_ood());
+  EXPECT_TRUE(loaded.ood.name.empty());
+  EXPECT_EQ(loaded.headline_scope, "id");
+  EXPECT_FALSE(json::parse(SuiteConfigToJson(loaded)).contains("ood"));
+
+  for (const char* headline : {"ood.minFDE6", "delta.minFDE6"}) {
+    suite["metric"] = headline;
+    const absl::Status status = LoadSuite(suite);
+    EXPECT_EQ(status.code(), absl::StatusCode::kInvalidArgument) << headline;
+    EXPECT_THAT(status.message(), HasSubstr("'metric'")) << headline;
+    EXPECT_THAT(status.message(), HasSubstr("'ood'")) << headline;
+  }
+}
+
 TEST_F(SuiteConfigTest, CachesMustExistAndMatchTheTask) {
   json suite = GoodSuite();
   suite["ood"]["cache"] = "caches/missing.cache";

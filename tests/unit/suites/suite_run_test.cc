@@ -123,6 +123,24 @@ TEST_F(RunSuiteTest, ValuesIdOodAndDeltasByHand) {
   EXPECT_LE(results->predict_ms_p50, results->predict_ms_p95);
 }
 
+// Without an OoD split only the ID runs happen: the ID values of the test above (1 m shift), no
+// OoD, delta or delta_percent rows, one split, and the ID per-scene rows.
+TEST_F(RunSuiteTest, IdOnlySuiteHasIdRowsAndNoDeltas) {
+  suite_.ood = {};
+  suite_.headline_scope = "id";
+  eval::testing::ShiftingPredictor predictor = Predictor();
+  absl::StatusOr<store::SubmissionResults> results = RunSuite(suite_, predictor, {});
+  ASSERT_TRUE(results.ok()) << results.status();
+  EXPECT_NEAR(Find(*results, "id", "minADE6")->value, 1.0, 1e-9);
+  EXPECT_NEAR(Find(*results, "id", "minFDE6")->value, 1.0, 1e-9);
+  EXPECT_NEAR(Find(*results, "id", "MR6")->value, 0.0, 1e-9);
+  for (const store::MetricRow& row : results->metrics) EXPECT_EQ(row.scope, "id") << row.metric;
+  ASSERT_EQ(results->splits.size(), 1u);
+  EXPECT_EQ(results->splits[0].scope, "id");
+  EXPECT_EQ(results->scenes.size(), static_cast<size_t>(kScenes));
+  EXPECT_EQ(results->splits[0].scenes, kScenes);
+}
+
 TEST_F(RunSuiteTest, RowsEqualEvaluateAndDeltaIsTheDifference) {
   eval::testing::ShiftingPredictor predictor = Predictor();
   absl::StatusOr<store::SubmissionResults> results = RunSuite(suite_, predictor, {});
