@@ -95,6 +95,11 @@ void AddServeCommand(CLI::App& app, int& exit_code) {
                    "Queued + running submissions per user")
       ->default_val(2)
       ->check(CLI::Range(1, 1000000));
+  serve
+      ->add_option("--max-concurrent-scores", request->options.max_concurrent_scores,
+                   "ScoreSubmission calls scored at once (server-wide)")
+      ->default_val(2)
+      ->check(CLI::Range(1, 64));
   serve->add_option("--max-plugin-mb", request->max_plugin_mb, "Largest plugin upload, MiB")
       ->default_val(256)
       ->check(CLI::Range(1, 4096));

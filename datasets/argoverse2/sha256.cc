@@ -60,32 +60,56 @@ void Compress(std::array<uint32_t, 8>& state, const uint8_t* block) {
 
 }  // namespace
 
-std::string Sha256Hex(std::string_view data) {
-  std::array<uint32_t, 8> state = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
-                                   0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
-  const auto* bytes = reinterpret_cast<const uint8_t*>(data.data());
-  const size_t full_blocks = data.size() / 64;
-  for (size_t i = 0; i < full_blocks; ++i) Compress(state, bytes + 64 * i);
+Sha256Hasher::Sha256Hasher() { Reset(); }
 
+void Sha256Hasher::Reset() {
+  state_ = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
+            0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+  pending_ = {};
+  pending_size_ = 0;
+  total_bytes_ = 0;
+}
+
+void Sha256Hasher::Update(std::string_view data) {
+  const auto* bytes = reinterpret_cast<const uint8_t*>(data.data());
+  size_t at = 0;
+  total_bytes_ += data.size();
+  if (pending_size_ > 0) {
+    while (pending_size_ < 64 && at < data.size()) pending_[pending_size_++] = bytes[at++];
+    if (pending_size_ < 64) return;
+    Compress(state_, pending_.data());
+    pending_size_ = 0;
+  }
+  for (; data.size() - at >= 64; at += 64) Compress(state_, bytes + at);
+  while (at < data.size()) pending_[pending_size_++] = bytes[at++];
+}
+
+std::string Sha256Hasher::FinishHex() {
   // The tail, the 0x80 marker, zero padding and the 64-bit big-endian bit length.
   std::array<uint8_t, 128> tail = {};
-  const size_t rest = data.size() - 64 * full_blocks;
-  for (size_t i = 0; i < rest; ++i) tail[i] = bytes[64 * full_blocks + i];
-  tail[rest] = 0x80;
-  const size_t tail_size = rest + 1 + 8 <= 64 ? 64 : 128;
-  const uint64_t bit_length = static_cast<uint64_t>(data.size()) * 8;
+  for (size_t i = 0; i < pending_size_; ++i) tail[i] = pending_[i];
+  tail[pending_size_] = 0x80;
+  const size_t tail_size = pending_size_ + 1 + 8 <= 64 ? 64 : 128;
+  const uint64_t bit_length = total_bytes_ * 8;
   for (size_t i = 0; i < 8; ++i) {
     tail[tail_size - 1 - i] = static_cast<uint8_t>(bit_length >> (8 * i));
   }
-  for (size_t offset = 0; offset < tail_size; offset += 64) Compress(state, tail.data() + offset);
+  for (size_t offset = 0; offset < tail_size; offset += 64) Compress(state_, tail.data() + offset);
 
   static constexpr char kHex[] = "0123456789abcdef";
   std::string hex;
   hex.reserve(64);
-  for (const uint32_t word : state) {
+  for (const uint32_t word : state_) {
     for (int shift = 28; shift >= 0; shift -= 4) hex.push_back(kHex[(word >> shift) & 0xF]);
   }
+  Reset();
   return hex;
+}
+
+std::string Sha256Hex(std::string_view data) {
+  Sha256Hasher hasher;
+  hasher.Update(data);
+  return hasher.FinishHex();
 }
 
 }  // namespace trajbench::argoverse2

@@ -1,12 +1,14 @@
 #include "server/rpc/plugin_upload.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <string_view>
 #include <system_error>
 
 #include "absl/strings/ascii.h"
@@ -18,8 +20,15 @@
 namespace trajbench::rpc {
 namespace {
 
+using trajbench::v1::SubmitPluginHeader;
+using trajbench::v1::SubmitPluginRequest;
+
 std::string Errno(const std::string& what, const std::string& path) {
   return absl::StrCat(what, " ", path, ": ", std::strerror(errno));
+}
+
+std::filesystem::path PluginDirectory(const std::string& data_dir) {
+  return std::filesystem::path(data_dir) / "plugins";
 }
 
 // A file name no other upload in this process or another uses.
@@ -28,7 +37,7 @@ std::string TemporaryName(const std::string& sha256) {
   return absl::StrCat(".", sha256, ".", ::getpid(), ".", counter.fetch_add(1), ".tmp");
 }
 
-absl::Status WriteAll(int fd, const std::string& bytes, const std::string& path) {
+absl::Status WriteAll(int fd, std::string_view bytes, const std::string& path) {
   size_t written = 0;
   while (written < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
@@ -38,77 +47,141 @@ absl::Status WriteAll(int fd, const std::string& bytes, const std::string& path)
     }
     written += static_cast<size_t>(n);
   }
-  if (::fsync(fd) != 0) return absl::InternalError(Errno("fsync of", path));
   return absl::OkStatus();
+}
+
+// A temporary file in the plugin directory, open for writing; unlinked when destroyed unless it
+// was published under its final name.
+class TemporaryPluginFile {
+ public:
+  static absl::StatusOr<TemporaryPluginFile> Create(const std::string& data_dir,
+                                                    const std::string& sha256) {
+    const std::filesystem::path directory = PluginDirectory(data_dir);
+    std::error_code error;
+    std::filesystem::create_directories(directory, error);
+    if (error) {
+      return absl::InternalError(
+          absl::StrCat("creating ", directory.string(), ": ", error.message()));
+    }
+    TemporaryPluginFile file;
+    file.directory_ = directory.string();
+    file.path_ = (directory / TemporaryName(sha256)).string();
+    file.fd_ = ::open(file.path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+    if (file.fd_ < 0) return absl::InternalError(Errno("creating", file.path_));
+    return file;
+  }
+
+  TemporaryPluginFile(TemporaryPluginFile&& other) noexcept
+      : directory_(std::move(other.directory_)), path_(std::move(other.path_)), fd_(other.fd_) {
+    other.fd_ = -1;
+    other.path_.clear();
+  }
+  TemporaryPluginFile& operator=(TemporaryPluginFile&&) = delete;
+  ~TemporaryPluginFile() {
+    if (fd_ >= 0) ::close(fd_);
+    if (!path_.empty()) ::unlink(path_.c_str());
+  }
+
+  absl::Status Append(std::string_view bytes) { return WriteAll(fd_, bytes, path_); }
+
+  // fsync, mode 0644, rename to `final_path` and fsync of the directory.
+  absl::Status Publish(const std::string& final_path) {
+    if (::fsync(fd_) != 0) return absl::InternalError(Errno("fsync of", path_));
+    if (::fchmod(fd_, 0644) != 0) return absl::InternalError(Errno("chmod of", path_));
+    ::close(fd_);
+    fd_ = -1;
+    if (::rename(path_.c_str(), final_path.c_str()) != 0) {
+      return absl::InternalError(Errno("renaming to", final_path));
+    }
+    path_.clear();
+    const int directory_fd = ::open(directory_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (directory_fd >= 0) {
+      ::fsync(directory_fd);
+      ::close(directory_fd);
+    }
+    return absl::OkStatus();
+  }
+
+ private:
+  TemporaryPluginFile() = default;
+
+  std::string directory_;
+  std::string path_;
+  int fd_ = -1;
+};
+
+absl::Status CheckDigest(const SubmitPluginHeader& header, const std::string& digest) {
+  if (digest != absl::AsciiStrToLower(header.sha256())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "header.sha256: ", header.sha256(), " announced, the bytes received hash to ", digest));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckReceivedSize(size_t received, size_t announced) {
+  if (received != announced) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "chunk: ", received, " bytes received, header.size_bytes announced ", announced));
+  }
+  return absl::OkStatus();
+}
+
+// Reads the chunks after the header, handing each to `take` once it is known to fit.
+template <typename Take>
+absl::Status ReadChunks(PluginUploadReader& reader, size_t announced, size_t& received,
+                        Take&& take) {
+  SubmitPluginRequest message;
+  while (reader.Read(&message)) {
+    if (message.part_case() != SubmitPluginRequest::kChunk) {
+      return absl::InvalidArgumentError("header: a second header after the first");
+    }
+    if (message.chunk().size() > announced - received) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("chunk: more bytes than header.size_bytes announced (", announced, ")"));
+    }
+    TRAJBENCH_RETURN_IF_ERROR(take(message.chunk()));
+    received += message.chunk().size();
+  }
+  return CheckReceivedSize(received, announced);
 }
 
 }  // namespace
 
-absl::StatusOr<PluginUpload> ReceivePluginUpload(
-    grpc::ServerReader<trajbench::v1::SubmitPluginRequest>& reader, int64_t max_plugin_bytes) {
-  trajbench::v1::SubmitPluginRequest message;
+absl::StatusOr<SubmitPluginHeader> ReadPluginHeader(PluginUploadReader& reader,
+                                                    int64_t max_plugin_bytes) {
+  SubmitPluginRequest message;
   if (!reader.Read(&message)) {
     return absl::InvalidArgumentError("header: the stream ended before the header");
   }
-  if (message.part_case() != trajbench::v1::SubmitPluginRequest::kHeader) {
+  if (message.part_case() != SubmitPluginRequest::kHeader) {
     return absl::InvalidArgumentError("header: the first message must be the header");
   }
-  PluginUpload upload;
-  upload.header = message.header();
-  TRAJBENCH_RETURN_IF_ERROR(ValidateSubmitHeader(upload.header, max_plugin_bytes));
-  const auto announced = static_cast<size_t>(upload.header.size_bytes());
-  upload.bytes.reserve(announced);
-  while (reader.Read(&message)) {
-    if (message.part_case() != trajbench::v1::SubmitPluginRequest::kChunk) {
-      return absl::InvalidArgumentError("header: a second header after the first");
-    }
-    if (message.chunk().size() > announced - upload.bytes.size()) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("chunk: more bytes than header.size_bytes announced (", announced, ")"));
-    }
-    upload.bytes.append(message.chunk());
-  }
-  if (upload.bytes.size() != announced) {
-    return absl::InvalidArgumentError(absl::StrCat("chunk: ", upload.bytes.size(),
-                                                   " bytes received, header.size_bytes announced ",
-                                                   announced));
-  }
-  const std::string digest = argoverse2::Sha256Hex(upload.bytes);
-  if (digest != absl::AsciiStrToLower(upload.header.sha256())) {
-    return absl::InvalidArgumentError(absl::StrCat("header.sha256: ", upload.header.sha256(),
-                                                   " announced, the bytes received hash to ",
-                                                   digest));
-  }
-  upload.header.set_sha256(digest);
-  return upload;
+  TRAJBENCH_RETURN_IF_ERROR(ValidateSubmitHeader(message.header(), max_plugin_bytes));
+  SubmitPluginHeader header = message.header();
+  header.set_sha256(absl::AsciiStrToLower(header.sha256()));
+  return header;
 }
 
-absl::StatusOr<std::string> StorePluginFile(const std::string& data_dir, const std::string& sha256,
-                                            const std::string& bytes) {
-  const std::filesystem::path directory = std::filesystem::path(data_dir) / "plugins";
-  std::error_code error;
-  std::filesystem::create_directories(directory, error);
-  if (error) {
-    return absl::InternalError(
-        absl::StrCat("creating ", directory.string(), ": ", error.message()));
-  }
-  const std::string final_path = (directory / absl::StrCat(sha256, ".so")).string();
-  const std::string temporary = (directory / TemporaryName(sha256)).string();
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) return absl::InternalError(Errno("creating", temporary));
-  const absl::Status written = WriteAll(fd, bytes, temporary);
-  ::close(fd);
-  if (!written.ok() || ::rename(temporary.c_str(), final_path.c_str()) != 0) {
-    const absl::Status status =
-        written.ok() ? absl::InternalError(Errno("renaming to", final_path)) : written;
-    ::unlink(temporary.c_str());
-    return status;
-  }
-  const int directory_fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (directory_fd >= 0) {
-    ::fsync(directory_fd);
-    ::close(directory_fd);
-  }
+std::string PluginFilePath(const std::string& data_dir, const std::string& sha256) {
+  return (PluginDirectory(data_dir) / absl::StrCat(sha256, ".so")).string();
+}
+
+absl::StatusOr<std::string> ReceivePluginFile(PluginUploadReader& reader,
+                                              const SubmitPluginHeader& header,
+                                              const std::string& data_dir) {
+  const std::string sha256 = absl::AsciiStrToLower(header.sha256());
+  TRAJBENCH_ASSIGN_OR_RETURN(TemporaryPluginFile file,
+                             TemporaryPluginFile::Create(data_dir, sha256));
+  argoverse2::Sha256Hasher hasher;
+  size_t received = 0;
+  TRAJBENCH_RETURN_IF_ERROR(ReadChunks(reader, static_cast<size_t>(header.size_bytes()), received,
+                                       [&](std::string_view chunk) {
+                                         hasher.Update(chunk);
+                                         return file.Append(chunk);
+                                       }));
+  TRAJBENCH_RETURN_IF_ERROR(CheckDigest(header, hasher.FinishHex()));
+  const std::string final_path = PluginFilePath(data_dir, sha256);
+  TRAJBENCH_RETURN_IF_ERROR(file.Publish(final_path));
   return final_path;
 }
 

@@ -41,16 +41,4 @@ trajbench::v1::SubmissionKind ToProtoKind(store::SubmissionKind kind) {
   return trajbench::v1::SUBMISSION_KIND_UNSPECIFIED;
 }
 
-trajbench::v1::Task ToProtoTask(homogenize::Task task) {
-  switch (task) {
-    case homogenize::Task::kMarginal:
-      return trajbench::v1::TASK_MARGINAL;
-    case homogenize::Task::kJoint:
-      return trajbench::v1::TASK_JOINT;
-    case homogenize::Task::kSimAgents:
-      return trajbench::v1::TASK_SIM_AGENTS;
-  }
-  return trajbench::v1::TASK_UNSPECIFIED;
-}
-
 }  // namespace trajbench::rpc

@@ -1,13 +1,12 @@
-// The store's and the homogenizer's enumerations as the service's proto enumerations, and back.
+// The store's enumerations as the service's proto enumerations, and back. (The task's mapping is
+// the wire layer's: wire::EncodeTask / DecodeTask in server/wire/scene_codec.h.)
 #ifndef TRAJBENCH_SERVER_RPC_PROTO_ENUMS_H_
 #define TRAJBENCH_SERVER_RPC_PROTO_ENUMS_H_
 
 #include <optional>
 
-#include "datasets/homogenize/task.h"
 #include "server/store/store.h"
 #include "trajbench/v1/results.pb.h"
-#include "trajbench/v1/scene.pb.h"
 
 namespace trajbench::rpc {
 
@@ -15,7 +14,6 @@ trajbench::v1::SubmissionStatus ToProtoStatus(store::SubmissionStatus status);
 // None for SUBMISSION_STATUS_UNSPECIFIED and values outside the enumeration.
 std::optional<store::SubmissionStatus> FromProtoStatus(int status);
 trajbench::v1::SubmissionKind ToProtoKind(store::SubmissionKind kind);
-trajbench::v1::Task ToProtoTask(homogenize::Task task);
 
 }  // namespace trajbench::rpc
 

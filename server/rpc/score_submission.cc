@@ -1,6 +1,7 @@
 #include "server/rpc/score_submission.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -68,11 +69,19 @@ grpc::Status OptionsFromHeader(const ServerState& state, const ScoreSubmissionHe
   return grpc::Status::OK;
 }
 
-// Receives the files that follow the header into `spool`, stopping at the first bad message.
-grpc::Status ReceiveFiles(grpc::ServerReader<ScoreSubmissionRequest>& reader,
+grpc::Status Cancelled(const std::string& when) {
+  return grpc::Status(grpc::StatusCode::CANCELLED,
+                      absl::StrCat("the client cancelled the call ", when));
+}
+
+// Receives the files that follow the header into `spool`, stopping at the first bad message or
+// when the client cancels.
+grpc::Status ReceiveFiles(grpc::ServerContext& context,
+                          grpc::ServerReader<ScoreSubmissionRequest>& reader,
                           scoring::SubmissionSpool& spool) {
   ScoreSubmissionRequest request;
   while (reader.Read(&request)) {
+    if (context.IsCancelled()) return Cancelled("during the upload");
     absl::Status status;
     switch (request.part_case()) {
       case ScoreSubmissionRequest::kFile:
@@ -89,6 +98,7 @@ grpc::Status ReceiveFiles(grpc::ServerReader<ScoreSubmissionRequest>& reader,
     }
     if (!status.ok()) return ToGrpcStatus(status);
   }
+  if (context.IsCancelled()) return Cancelled("during the upload");
   return ToGrpcStatus(spool.Finish());
 }
 
@@ -125,7 +135,8 @@ void FillResponse(const scoring::ScoreResult& result, const std::string& truth,
 
 }  // namespace
 
-grpc::Status HandleScoreSubmission(const ServerState& state, grpc::ServerContext& context,
+grpc::Status HandleScoreSubmission(const ServerState& state, ConcurrencyLimit& limit,
+                                   grpc::ServerContext& context,
                                    grpc::ServerReader<ScoreSubmissionRequest>& reader,
                                    trajbench::v1::ScoreSubmissionResponse& response) {
   if (state.stopping != nullptr && state.stopping->load()) {
@@ -133,6 +144,13 @@ grpc::Status HandleScoreSubmission(const ServerState& state, grpc::ServerContext
   }
   store::TokenInfo token;
   if (grpc::Status auth = AuthenticateCall(context, *state.store, token); !auth.ok()) return auth;
+  std::optional<ConcurrencyLimit::Slot> slot = limit.TryAcquire();
+  if (!slot.has_value()) {
+    return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED,
+                        absl::StrCat("ScoreSubmission: ", limit.capacity(),
+                                     " scores are already running on this server (the limit); "
+                                     "retry later"));
+  }
   ScoreSubmissionRequest first;
   if (!reader.Read(&first) || first.part_case() != ScoreSubmissionRequest::kHeader) {
     return InvalidArgument("header: the first message must be the header");
@@ -144,9 +162,12 @@ grpc::Status HandleScoreSubmission(const ServerState& state, grpc::ServerContext
   absl::StatusOr<std::unique_ptr<scoring::SubmissionSpool>> spool =
       scoring::SubmissionSpool::Create(state.options->max_score_upload_bytes);
   if (!spool.ok()) return ToGrpcStatus(spool.status());
-  if (grpc::Status received = ReceiveFiles(reader, **spool); !received.ok()) return received;
+  if (grpc::Status received = ReceiveFiles(context, reader, **spool); !received.ok()) {
+    return received;
+  }
   options.submission_paths = (*spool)->paths();
   absl::StatusOr<scoring::ScoreResult> result = scoring::RunScore(options);
+  if (context.IsCancelled()) return Cancelled("while its submission was scored");
   if (!result.ok()) {
     return ToGrpcStatus(WithoutSpoolDirectory(result.status(), (*spool)->directory()));
   }

@@ -24,6 +24,7 @@ struct ServerOptions {
   int64_t max_plugin_bytes = 256LL << 20;
   int64_t max_score_upload_bytes = 8LL << 30;  // ScoreSubmission: every file together
   int score_threads = 2;
+  int max_concurrent_scores = 2;     // ScoreSubmission calls at once; more are RESOURCE_EXHAUSTED
   int max_message_bytes = 64 << 20;  // every gRPC message, both directions
   int remote_max_in_flight = 64;     // RemoteEvaluate: unanswered scene tasks at most
   int remote_deadline_ms = 10000;    // RemoteEvaluate: per scene, task sent -> answer received

@@ -8,11 +8,9 @@
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
 #include "datasets/cache/scene_cache_reader.h"
-#include "server/plugin_host/plugin_host.h"
-#include "server/rpc/auth.h"
 #include "server/rpc/grpc_status.h"
 #include "server/rpc/leaderboard_message.h"
-#include "server/rpc/plugin_upload.h"
+#include "server/rpc/plugin_submission.h"
 #include "server/rpc/proto_enums.h"
 #include "server/rpc/remote_evaluate.h"
 #include "server/rpc/request_validation.h"
@@ -57,7 +55,7 @@ grpc::Status StoreError(const absl::Status& status) {
 }  // namespace
 
 BenchmarkService::BenchmarkService(ServerState state, PluginScheduler* scheduler)
-    : state_(state), scheduler_(scheduler) {
+    : state_(state), scheduler_(scheduler), score_limit_(state.options->max_concurrent_scores) {
   for (const suites::SuiteConfig& suite : state_.config->suites) {
     scene_counts_[suite.name] = {CacheSize(suite.id.cache_path),
                                  suite.has_ood() ? CacheSize(suite.ood.cache_path) : 0};
@@ -138,69 +136,7 @@ grpc::Status BenchmarkService::GetLeaderboard(grpc::ServerContext*,
 grpc::Status BenchmarkService::SubmitPlugin(
     grpc::ServerContext* context, grpc::ServerReader<trajbench::v1::SubmitPluginRequest>* reader,
     trajbench::v1::SubmitPluginResponse* response) {
-  store::TokenInfo token;
-  if (grpc::Status auth = AuthenticateCall(*context, *state_.store, token); !auth.ok()) {
-    return auth;
-  }
-  if (state_.stopping->load()) {
-    return grpc::Status(grpc::StatusCode::UNAVAILABLE, "the server is shutting down");
-  }
-  absl::StatusOr<PluginUpload> upload =
-      ReceivePluginUpload(*reader, state_.options->max_plugin_bytes);
-  if (!upload.ok()) return ToGrpcStatus(upload.status());
-  const trajbench::v1::SubmitPluginHeader& header = upload->header;
-  const suites::SuiteConfig* suite = state_.config->FindSuite(header.suite());
-  if (suite == nullptr) {
-    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                        absl::StrCat("header.suite: unknown suite '", header.suite(), "'"));
-  }
-  absl::StatusOr<std::string> path =
-      StorePluginFile(state_.options->data_dir, header.sha256(), upload->bytes);
-  if (!path.ok()) return ToGrpcStatus(path.status());
-
-  const std::string config_json = header.config_json().empty() ? "{}" : header.config_json();
-  plugin_host::PluginHostOptions host;
-  host.library_path = *path;
-  host.config_json = config_json;
-  host.isolation = plugin_host::Isolation::kProcess;
-  host.deadline = absl::Milliseconds(suite->deadline_ms);
-  host.address_space_bytes = suite->memory_limit_mb << 20;
-  host.worker_path = state_.options->plugin_worker_path;
-  absl::StatusOr<std::unique_ptr<plugin_host::PluginPredictor>> probe =
-      plugin_host::OpenPluginPredictor(host);
-  if (!probe.ok()) {
-    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                        absl::StrCat("plugin: ", probe.status().message()));
-  }
-  const predictor::PredictorInfo info = (*probe)->info();
-  probe->reset();
-  if (!info.Supports(suite->task)) {
-    return grpc::Status(
-        grpc::StatusCode::FAILED_PRECONDITION,
-        absl::StrCat("plugin: ", info.name, " does not serve the ",
-                     homogenize::TaskName(suite->task), " task of suite ", suite->name));
-  }
-
-  store::NewSubmission submission;
-  submission.suite = suite->name;
-  submission.user_id = token.user_id;
-  submission.kind = store::SubmissionKind::kPlugin;
-  submission.name = info.name;
-  submission.version = info.version;
-  submission.trained_on = header.trained_on();
-  submission.parameter_count = info.parameter_count;
-  submission.plugin_sha256 = header.sha256();
-  submission.plugin_path = *path;
-  submission.config_json = config_json;
-  submission.metadata_json = header.metadata_json().empty() ? "{}" : header.metadata_json();
-  submission.initial_status = store::SubmissionStatus::kQueued;
-  absl::StatusOr<int64_t> id =
-      state_.store->CreateSubmission(submission, state_.options->limits, NowUnixMs());
-  if (!id.ok()) return ToGrpcStatus(id.status());
-  scheduler_->Wake();
-  response->set_submission_id(*id);
-  response->set_status(trajbench::v1::SUBMISSION_STATUS_QUEUED);
-  return grpc::Status::OK;
+  return HandleSubmitPlugin(state_, *context, *reader, *response, [this] { scheduler_->Wake(); });
 }
 
 grpc::Status BenchmarkService::WatchSubmission(
@@ -236,8 +172,22 @@ grpc::Status BenchmarkService::WatchSubmission(
       if (position.ok()) progress.set_queue_position(static_cast<int32_t>(*position));
     }
     if (IsTerminal(stored->status)) {
-      if (stored->status == store::SubmissionStatus::kFinished && current.total > 0) {
-        progress.set_scenes_done(current.total);
+      if (stored->status == store::SubmissionStatus::kFinished) {
+        // The stored splits count the scenes when the live progress is gone (or never seen).
+        absl::StatusOr<std::vector<store::SplitSummary>> splits = state_.store->GetSplits(id);
+        if (splits.ok() && !splits->empty()) {
+          int64_t scenes = 0;
+          int64_t failed = 0;
+          for (const store::SplitSummary& split : *splits) {
+            scenes += split.scenes;
+            failed += split.failed_scenes;
+          }
+          progress.set_scenes_total(scenes);
+          progress.set_scenes_done(scenes);
+          progress.set_scenes_failed(failed);
+        } else if (current.total > 0) {
+          progress.set_scenes_done(current.total);
+        }
       }
       writer->Write(progress);
       return grpc::Status::OK;
@@ -259,7 +209,7 @@ grpc::Status BenchmarkService::RemoteEvaluate(
 grpc::Status BenchmarkService::ScoreSubmission(
     grpc::ServerContext* context, grpc::ServerReader<trajbench::v1::ScoreSubmissionRequest>* reader,
     trajbench::v1::ScoreSubmissionResponse* response) {
-  return HandleScoreSubmission(state_, *context, *reader, *response);
+  return HandleScoreSubmission(state_, score_limit_, *context, *reader, *response);
 }
 
 }  // namespace trajbench::rpc

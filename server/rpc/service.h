@@ -26,6 +26,7 @@
 #include <map>
 #include <string>
 
+#include "server/rpc/concurrency_limit.h"
 #include "server/rpc/plugin_scheduler.h"
 #include "server/rpc/server_state.h"
 #include "trajbench/v1/service.grpc.pb.h"
@@ -66,6 +67,7 @@ class BenchmarkService : public trajbench::v1::Benchmark::Service {
  private:
   ServerState state_;
   PluginScheduler* scheduler_;
+  ConcurrencyLimit score_limit_;  // ScoreSubmission calls running at once
   std::map<std::string, std::pair<int32_t, int32_t>> scene_counts_;  // suite -> (id, ood)
 };
 

@@ -4,7 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "server/eval/eval_options.h"
-#include "server/rpc/proto_enums.h"
+#include "server/wire/scene_codec.h"
 
 namespace trajbench::rpc {
 
@@ -12,7 +12,7 @@ void FillSuiteMessage(const suites::SuiteConfig& suite, int64_t scenes_id, int64
                       trajbench::v1::Suite& out) {
   out.set_name(suite.name);
   out.set_description(suite.description);
-  out.set_task(ToProtoTask(suite.task));
+  out.set_task(wire::EncodeTask(suite.task));
   out.set_horizon_steps(suite.horizon_steps);
   out.set_id_split(suite.id.name);
   out.set_ood_split(suite.has_ood() ? suite.ood.name : "");

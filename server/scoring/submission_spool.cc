@@ -5,7 +5,6 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <iterator>
 #include <system_error>
 #include <utility>
 
@@ -17,14 +16,6 @@ namespace trajbench::scoring {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The bytes of a spooled file (the one-shot hash needs them together).
-absl::StatusOr<std::string> ReadSpooledFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return absl::InternalError(absl::StrCat("cannot read back the spooled ", path));
-  return bytes;
-}
 
 }  // namespace
 
@@ -103,6 +94,7 @@ absl::Status SubmissionSpool::BeginFile(std::string_view name, int64_t size_byte
   expected_bytes_ = size_bytes;
   received_bytes_ = 0;
   expected_sha256_ = absl::AsciiStrToLower(std::string(sha256));
+  hasher_ = argoverse2::Sha256Hasher();
   return absl::OkStatus();
 }
 
@@ -117,6 +109,7 @@ absl::Status SubmissionSpool::Append(std::string_view chunk) {
   if (!out_)
     return absl::InternalError(absl::StrCat("cannot write the spooled file '", name_, "'"));
   received_bytes_ += static_cast<int64_t>(chunk.size());
+  hasher_.Update(chunk);
   return absl::OkStatus();
 }
 
@@ -136,9 +129,7 @@ absl::Status SubmissionSpool::EndFile() {
                                                    expected_bytes_, " bytes but ", received_bytes_,
                                                    " arrived"));
   }
-  absl::StatusOr<std::string> bytes = ReadSpooledFile(paths_.back());
-  if (!bytes.ok()) return bytes.status();
-  const std::string actual = argoverse2::Sha256Hex(*bytes);
+  const std::string actual = hasher_.FinishHex();
   if (actual != expected_sha256_) {
     return absl::InvalidArgumentError(absl::StrCat("file.sha256: '", name_, "' hashes to ", actual,
                                                    ", not the announced '", expected_sha256_, "'"));

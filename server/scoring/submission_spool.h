@@ -10,7 +10,8 @@
 // - "file.size_bytes": negative, the announced sizes together above `max_total_bytes` (checked
 //   when the file is announced, before its bytes are read), a file receiving more bytes than it
 //   announced (refused at the chunk that overflows), or fewer (at the next BeginFile or Finish);
-// - "file.sha256": the received bytes hash to another value (lower or upper case hex accepted);
+// - "file.sha256": the received bytes (hashed as they arrive) hash to another value (lower or
+//   upper case hex accepted);
 // - "chunk": bytes before any file; "file": no file at all (Finish), more than kMaxSpoolFiles.
 // A file that cannot be written is Internal naming it. paths() lists the files in upload order.
 #ifndef TRAJBENCH_SERVER_SCORING_SUBMISSION_SPOOL_H_
@@ -26,6 +27,7 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "datasets/argoverse2/sha256.h"
 
 namespace trajbench::scoring {
 
@@ -65,6 +67,7 @@ class SubmissionSpool {
   int64_t expected_bytes_ = 0;
   int64_t received_bytes_ = 0;
   std::string expected_sha256_;
+  argoverse2::Sha256Hasher hasher_;  // of the bytes received so far
   std::ofstream out_;
 };
 

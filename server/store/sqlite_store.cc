@@ -117,6 +117,45 @@ int64_t NowUnixMs() {
       .count();
 }
 
+// ResourceExhausted when the user has reached one of `limits` at `now_unix_ms` (the message names
+// the limit and the count).
+absl::Status CheckLimits(SqliteDb& db, int64_t user_id, const std::string& user,
+                         const SubmissionLimits& limits, int64_t now_unix_ms,
+                         const std::string& what) {
+  {
+    TRAJBENCH_ASSIGN_OR_RETURN(
+        SqliteStatement today,
+        SqliteStatement::Prepare(
+            db, "SELECT COUNT(*) FROM submissions WHERE user_id = ? AND created_unix_ms > ?",
+            what));
+    today.BindInt(1, user_id).BindInt(2, now_unix_ms - kDayMs);
+    TRAJBENCH_ASSIGN_OR_RETURN(const bool row, today.Step());
+    const int64_t count = row ? today.ColumnInt(0) : 0;
+    if (count >= limits.max_per_day) {
+      return absl::ResourceExhaustedError(
+          absl::StrCat(what, ": user '", user, "' reached max_per_day: ", count,
+                       " submissions in the last 24 h (limit ", limits.max_per_day, ")"));
+    }
+  }
+  {
+    TRAJBENCH_ASSIGN_OR_RETURN(
+        SqliteStatement active,
+        SqliteStatement::Prepare(db,
+                                 "SELECT COUNT(*) FROM submissions WHERE user_id = ? AND status "
+                                 "IN ('queued', 'running')",
+                                 what));
+    active.BindInt(1, user_id);
+    TRAJBENCH_ASSIGN_OR_RETURN(const bool row, active.Step());
+    const int64_t count = row ? active.ColumnInt(0) : 0;
+    if (count >= limits.max_concurrent) {
+      return absl::ResourceExhaustedError(
+          absl::StrCat(what, ": user '", user, "' reached max_concurrent: ", count,
+                       " submissions queued or running (limit ", limits.max_concurrent, ")"));
+    }
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 std::string SubmissionStatusName(SubmissionStatus status) {
@@ -329,37 +368,8 @@ absl::StatusOr<int64_t> SqliteStore::CreateSubmission(const NewSubmission& submi
     }
     user = user_row.ColumnText(0);
   }
-  {
-    TRAJBENCH_ASSIGN_OR_RETURN(
-        SqliteStatement today,
-        SqliteStatement::Prepare(
-            *writer_, "SELECT COUNT(*) FROM submissions WHERE user_id = ? AND created_unix_ms > ?",
-            what));
-    today.BindInt(1, submission.user_id).BindInt(2, now_unix_ms - kDayMs);
-    TRAJBENCH_ASSIGN_OR_RETURN(const bool row, today.Step());
-    const int64_t count = row ? today.ColumnInt(0) : 0;
-    if (count >= limits.max_per_day) {
-      return absl::ResourceExhaustedError(
-          absl::StrCat(what, ": user '", user, "' reached max_per_day: ", count,
-                       " submissions in the last 24 h (limit ", limits.max_per_day, ")"));
-    }
-  }
-  {
-    TRAJBENCH_ASSIGN_OR_RETURN(
-        SqliteStatement active,
-        SqliteStatement::Prepare(*writer_,
-                                 "SELECT COUNT(*) FROM submissions WHERE user_id = ? AND status "
-                                 "IN ('queued', 'running')",
-                                 what));
-    active.BindInt(1, submission.user_id);
-    TRAJBENCH_ASSIGN_OR_RETURN(const bool row, active.Step());
-    const int64_t count = row ? active.ColumnInt(0) : 0;
-    if (count >= limits.max_concurrent) {
-      return absl::ResourceExhaustedError(
-          absl::StrCat(what, ": user '", user, "' reached max_concurrent: ", count,
-                       " submissions queued or running (limit ", limits.max_concurrent, ")"));
-    }
-  }
+  TRAJBENCH_RETURN_IF_ERROR(
+      CheckLimits(*writer_, submission.user_id, user, limits, now_unix_ms, what));
   TRAJBENCH_ASSIGN_OR_RETURN(
       SqliteStatement insert,
       SqliteStatement::Prepare(
@@ -583,6 +593,32 @@ absl::StatusOr<int64_t> SqliteStore::QueuePosition(int64_t id) {
           reader.db(), "SELECT COUNT(*) FROM submissions WHERE status = 'queued' AND id < ?",
           kWhat));
   statement.BindInt(1, id);
+  TRAJBENCH_ASSIGN_OR_RETURN(const bool row, statement.Step());
+  return row ? statement.ColumnInt(0) : 0;
+}
+
+absl::Status SqliteStore::CheckSubmissionLimits(int64_t user_id, const SubmissionLimits& limits,
+                                                int64_t now_unix_ms) {
+  const std::string what = absl::StrCat("checking the limits of user id ", user_id);
+  TRAJBENCH_ASSIGN_OR_RETURN(ReaderPool::Lease reader, readers_.Acquire());
+  TRAJBENCH_ASSIGN_OR_RETURN(
+      SqliteStatement user_row,
+      SqliteStatement::Prepare(reader.db(), "SELECT name FROM users WHERE id = ?", what));
+  user_row.BindInt(1, user_id);
+  TRAJBENCH_ASSIGN_OR_RETURN(const bool known, user_row.Step());
+  if (!known) return absl::NotFoundError(absl::StrCat(what, ": unknown user"));
+  const std::string user = user_row.ColumnText(0);
+  return CheckLimits(reader.db(), user_id, user, limits, now_unix_ms, what);
+}
+
+absl::StatusOr<int64_t> SqliteStore::CountSubmissionsOfPlugin(std::string_view sha256) {
+  const std::string what = absl::StrCat("counting the submissions of plugin ", std::string(sha256));
+  TRAJBENCH_ASSIGN_OR_RETURN(ReaderPool::Lease reader, readers_.Acquire());
+  TRAJBENCH_ASSIGN_OR_RETURN(
+      SqliteStatement statement,
+      SqliteStatement::Prepare(reader.db(),
+                               "SELECT COUNT(*) FROM submissions WHERE plugin_sha256 = ?", what));
+  statement.BindText(1, sha256);
   TRAJBENCH_ASSIGN_OR_RETURN(const bool row, statement.Step());
   return row ? statement.ColumnInt(0) : 0;
 }

@@ -38,6 +38,9 @@ class SqliteStore final : public Store {
   absl::StatusOr<Submission> GetSubmission(int64_t id) override;
   absl::StatusOr<SubmissionPage> ListSubmissions(const SubmissionFilter& filter) override;
   absl::StatusOr<int64_t> QueuePosition(int64_t id) override;
+  absl::Status CheckSubmissionLimits(int64_t user_id, const SubmissionLimits& limits,
+                                     int64_t now_unix_ms) override;
+  absl::StatusOr<int64_t> CountSubmissionsOfPlugin(std::string_view sha256) override;
   absl::StatusOr<std::vector<SplitSummary>> GetSplits(int64_t id) override;
   absl::StatusOr<std::vector<MetricRow>> GetMetrics(int64_t id) override;
   absl::StatusOr<std::vector<SceneRow>> GetScenes(int64_t id, int limit, int offset) override;

@@ -211,6 +211,13 @@ class Store {
   virtual absl::StatusOr<SubmissionPage> ListSubmissions(const SubmissionFilter& filter) = 0;
   // Queued submissions created before `id` (its place in the queue).
   virtual absl::StatusOr<int64_t> QueuePosition(int64_t id) = 0;
+  // The limit check of CreateSubmission on its own, for refusing an upload before it is received
+  // (CreateSubmission checks again when it inserts): OK, ResourceExhausted naming the limit and
+  // the count, or NotFound for an unknown user.
+  virtual absl::Status CheckSubmissionLimits(int64_t user_id, const SubmissionLimits& limits,
+                                             int64_t now_unix_ms) = 0;
+  // Submissions of every status whose plugin_sha256 is `sha256` (the ones that keep its library).
+  virtual absl::StatusOr<int64_t> CountSubmissionsOfPlugin(std::string_view sha256) = 0;
 
   // Results of a finished submission (empty for others).
   virtual absl::StatusOr<std::vector<SplitSummary>> GetSplits(int64_t id) = 0;

@@ -10,11 +10,16 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
@@ -83,17 +88,40 @@ void WriteFile(const std::string& path, const std::string& bytes) {
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
+// Scores with a limit of one call at a time and keeps the status every call ended with, as the
+// handler returned it (a cancelled client never sees it).
 class ScoreOnlyService final : public trajbench::v1::Benchmark::Service {
  public:
   explicit ScoreOnlyService(const ServerState* state) : state_(state) {}
   grpc::Status ScoreSubmission(grpc::ServerContext* context,
                                grpc::ServerReader<ScoreSubmissionRequest>* reader,
                                ScoreSubmissionResponse* response) override {
-    return HandleScoreSubmission(*state_, *context, *reader, *response);
+    grpc::Status status = HandleScoreSubmission(*state_, limit_, *context, *reader, *response);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ended_.push_back(status);
+    }
+    changed_.notify_all();
+    return status;
+  }
+
+  ConcurrencyLimit& limit() { return limit_; }
+
+  // The status of the `n`-th call (from 1) once it ended; UNKNOWN after 30 s without it.
+  grpc::Status WaitForCall(size_t n) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (!changed_.wait_for(lock, std::chrono::seconds(30), [&] { return ended_.size() >= n; })) {
+      return grpc::Status(grpc::StatusCode::UNKNOWN, "the call did not end");
+    }
+    return ended_[n - 1];
   }
 
  private:
   const ServerState* state_;
+  ConcurrencyLimit limit_{1};
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<grpc::Status> ended_;
 };
 
 ScoreSubmissionRequest HeaderMessage(const std::string& format, const std::string& truth) {
@@ -153,6 +181,11 @@ class ScoreSubmissionTest : public ::testing::Test {
     if (server_ != nullptr) server_->Shutdown();
     // Every call, whatever its outcome, removed its spool directory.
     EXPECT_EQ(SpoolEntries(), spool_entries_before_);
+    server_.reset();
+    stub_.reset();
+    store_.reset();
+    std::error_code error;
+    fs::remove_all(root_, error);
   }
 
   // The messages as they are, the token unless `token` is empty; the spool is gone afterwards.
@@ -397,6 +430,52 @@ TEST_F(ScoreSubmissionTest, CallsWithoutAValidTokenAreRefused) {
   const ScoreSubmissionRequest header = HeaderMessage("waymo-sim-agents", "wo-sample");
   EXPECT_EQ(SendRaw({header}, "").error_code(), grpc::StatusCode::UNAUTHENTICATED);
   EXPECT_EQ(SendRaw({header}, "tb_not_a_token").error_code(), grpc::StatusCode::UNAUTHENTICATED);
+}
+
+// The service allows one score at a time: while the only place is taken a call is refused with
+// RESOURCE_EXHAUSTED before its upload is read; once it is given back the same call gets as far as
+// the upload check ("file": no file follows the header).
+TEST_F(ScoreSubmissionTest, CallsBeyondTheConcurrencyLimitAreRefused) {
+  const ScoreSubmissionRequest header = HeaderMessage("waymo-sim-agents", "wo-sample");
+  {
+    std::optional<ConcurrencyLimit::Slot> held = service_->limit().TryAcquire();
+    ASSERT_TRUE(held.has_value());
+    const grpc::Status refused = SendRaw({header});
+    EXPECT_EQ(refused.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED)
+        << refused.error_message();
+    EXPECT_THAT(refused.error_message(), HasSubstr("1 scores"));
+  }
+  ExpectInvalid(SendRaw({header}), "file");
+}
+
+// A client that cancels while its upload is open: the handler ends with CANCELLED (not with the
+// size check of the unfinished file, nor by scoring it) and its spool directory is gone.
+TEST_F(ScoreSubmissionTest, ClientCancellationEndsTheCallWithCancelled) {
+  const std::string spooled =
+      (fs::path(SpoolParentEnvironment::SpoolParent()) / "trajbench_score_").string();
+  grpc::ClientContext context;
+  context.AddMetadata("authorization", "Bearer " + token_);
+  ScoreSubmissionResponse response;
+  std::unique_ptr<grpc::ClientWriter<ScoreSubmissionRequest>> writer =
+      stub_->ScoreSubmission(&context, &response);
+  ASSERT_TRUE(writer->Write(HeaderMessage("waymo-sim-agents", "wo-sample")));
+  ASSERT_TRUE(writer->Write(FileMessage("a.binproto", 6, argoverse2::Sha256Hex("abcdef"))));
+  ASSERT_TRUE(writer->Write(ChunkMessage("abc")));
+  // The server has taken the file announcement once its spool holds the file.
+  bool announced = false;
+  for (int attempt = 0; attempt < 300 && !announced; ++attempt) {
+    for (const fs::directory_entry& entry :
+         fs::directory_iterator(SpoolParentEnvironment::SpoolParent())) {
+      if (fs::exists(entry.path() / "a.binproto")) announced = true;
+    }
+    if (!announced) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_TRUE(announced) << "no spooled a.binproto under " << spooled;
+  context.TryCancel();
+  EXPECT_EQ(writer->Finish().error_code(), grpc::StatusCode::CANCELLED);
+  const grpc::Status ended = service_->WaitForCall(1);
+  EXPECT_EQ(ended.error_code(), grpc::StatusCode::CANCELLED) << ended.error_message();
+  EXPECT_EQ(SpoolEntries(), spool_entries_before_);
 }
 
 }  // namespace

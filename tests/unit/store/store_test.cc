@@ -222,6 +222,53 @@ TEST(StoreLimitsTest, UnknownSuiteOrUserIsNotFound) {
             absl::StatusCode::kNotFound);
 }
 
+// CheckSubmissionLimits answers as CreateSubmission would, without inserting: with limits
+// {per day 3, concurrent 1} one queued submission blocks the next (concurrent 1 of 1), and once it
+// failed the same check passes (1 of 3 today, 0 active); nothing was inserted by the checks.
+TEST(StoreLimitsTest, CheckSubmissionLimitsAloneMatchesCreate) {
+  int64_t user = 0;
+  std::unique_ptr<Store> store = OpenWithUser(UniqueDbPath("db"), &user);
+  ASSERT_NE(store, nullptr);
+  const SubmissionLimits limits{/*max_per_day=*/3, /*max_concurrent=*/1};
+  EXPECT_TRUE(store->CheckSubmissionLimits(user, limits, kNow).ok());
+  absl::StatusOr<int64_t> first =
+      store->CreateSubmission(PluginSubmission(user, "a"), limits, kNow);
+  ASSERT_TRUE(first.ok());
+  const absl::Status blocked = store->CheckSubmissionLimits(user, limits, kNow + 1);
+  EXPECT_EQ(blocked.code(), absl::StatusCode::kResourceExhausted);
+  EXPECT_THAT(blocked.message(), HasSubstr("max_concurrent"));
+  ASSERT_TRUE(store->FailSubmission(*first, "broken", kNow + 2).ok());
+  EXPECT_TRUE(store->CheckSubmissionLimits(user, limits, kNow + 3).ok());
+  const SubmissionLimits one_a_day{/*max_per_day=*/1, /*max_concurrent=*/1};
+  EXPECT_THAT(store->CheckSubmissionLimits(user, one_a_day, kNow + 4).message(),
+              HasSubstr("max_per_day"));
+  EXPECT_EQ(store->CheckSubmissionLimits(user + 100, limits, kNow).code(),
+            absl::StatusCode::kNotFound);
+  absl::StatusOr<SubmissionPage> page = store->ListSubmissions({});
+  ASSERT_TRUE(page.ok()) << page.status();
+  EXPECT_EQ(page->total, 1);
+}
+
+// CountSubmissionsOfPlugin counts every status: two submissions of library "a..a" (one failed),
+// one of "b..b", none of "c..c".
+TEST(StoreLimitsTest, CountSubmissionsOfPluginCountsEveryStatus) {
+  int64_t user = 0;
+  std::unique_ptr<Store> store = OpenWithUser(UniqueDbPath("db"), &user);
+  ASSERT_NE(store, nullptr);
+  const SubmissionLimits limits{/*max_per_day=*/10, /*max_concurrent=*/10};
+  absl::StatusOr<int64_t> first =
+      store->CreateSubmission(PluginSubmission(user, "a"), limits, kNow);
+  ASSERT_TRUE(first.ok());
+  ASSERT_TRUE(store->FailSubmission(*first, "broken", kNow + 1).ok());
+  ASSERT_TRUE(store->CreateSubmission(PluginSubmission(user, "b"), limits, kNow + 2).ok());
+  NewSubmission other = PluginSubmission(user, "c");
+  other.plugin_sha256 = std::string(64, 'b');
+  ASSERT_TRUE(store->CreateSubmission(other, limits, kNow + 3).ok());
+  EXPECT_EQ(store->CountSubmissionsOfPlugin(std::string(64, 'a')).value_or(-1), 2);
+  EXPECT_EQ(store->CountSubmissionsOfPlugin(std::string(64, 'b')).value_or(-1), 1);
+  EXPECT_EQ(store->CountSubmissionsOfPlugin(std::string(64, 'c')).value_or(-1), 0);
+}
+
 TEST(StoreLifeCycleTest, QueueOldestFirstFinishAndFail) {
   int64_t user = 0;
   const std::string path = UniqueDbPath("db");
