@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "server/plugin_host/plugin_host.h"
+#include "server/rpc/submission_failure.h"
 #include "server/suites/suite_run.h"
 
 namespace trajbench::rpc {
@@ -55,6 +56,23 @@ ProgressSnapshot Terminal(store::SubmissionStatus status, std::string reason) {
 }
 
 }  // namespace
+
+EvaluationEnd RecordEvaluationEnd(store::Store& store, int64_t id,
+                                  const absl::StatusOr<store::SubmissionResults>& outcome,
+                                  int64_t now_unix_ms) {
+  EvaluationEnd end;
+  if (!outcome.ok()) {
+    end.failure_reason = std::string(outcome.status().message());
+  } else if (const absl::Status finished = store.FinishSubmission(id, *outcome, now_unix_ms);
+             finished.ok()) {
+    end.status = store::SubmissionStatus::kFinished;
+    return end;
+  } else {
+    end.failure_reason = absl::StrCat("storing the results failed: ", finished.message());
+  }
+  FailOrReport(store, id, end.failure_reason, now_unix_ms);
+  return end;
+}
 
 PluginScheduler::PluginScheduler(ServerState state) : state_(state) {}
 
@@ -109,8 +127,7 @@ void PluginScheduler::WorkerLoop() {
 
 void PluginScheduler::Evaluate(const store::Submission& submission) {
   const auto fail = [&](const std::string& reason) {
-    const absl::Status failed = state_.store->FailSubmission(submission.id, reason, NowUnixMs());
-    (void)failed;  // already failed or finished: nothing left to record
+    FailOrReport(*state_.store, submission.id, reason, NowUnixMs());
     state_.progress->Publish(submission.id, Terminal(store::SubmissionStatus::kFailed, reason));
   };
   const suites::SuiteConfig* suite = state_.config->FindSuite(submission.suite);
@@ -171,17 +188,8 @@ void PluginScheduler::Evaluate(const store::Submission& submission) {
     fail(kShutdownFailureReason);
     return;
   }
-  if (!results.ok()) {
-    fail(std::string(results.status().message()));
-    return;
-  }
-  const absl::Status finished =
-      state_.store->FinishSubmission(submission.id, *results, NowUnixMs());
-  if (!finished.ok()) {
-    fail(absl::StrCat("storing the results failed: ", finished.message()));
-    return;
-  }
-  ProgressSnapshot last = Terminal(store::SubmissionStatus::kFinished, "");
+  const EvaluationEnd end = RecordEvaluationEnd(*state_.store, submission.id, results, NowUnixMs());
+  ProgressSnapshot last = Terminal(end.status, end.failure_reason);
   {
     std::lock_guard<std::mutex> lock(last_mutex);
     last.done = last_done;

@@ -16,15 +16,32 @@
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
+#include "absl/status/statusor.h"
 #include "absl/time/time.h"
 #include "server/rpc/server_state.h"
 
 namespace trajbench::rpc {
 
 inline constexpr char kShutdownFailureReason[] = "server shut down before the evaluation finished";
+
+// How an evaluation ended as recorded in the store.
+struct EvaluationEnd {
+  store::SubmissionStatus status = store::SubmissionStatus::kFailed;
+  std::string failure_reason;  // failed only
+};
+
+// Records the end of submission `id`'s evaluation: `outcome` holds its results (FinishSubmission)
+// or the failure (FailSubmission with the message as the reason). When finishing fails, the
+// submission is failed with "storing the results failed: <error>"; when failing fails too, one
+// line on stderr names the submission, the reason and the store's error. Returns finished, or
+// failed with the reason.
+EvaluationEnd RecordEvaluationEnd(store::Store& store, int64_t id,
+                                  const absl::StatusOr<store::SubmissionResults>& outcome,
+                                  int64_t now_unix_ms);
 
 class PluginScheduler {
  public:

@@ -22,6 +22,7 @@
 #include "server/rpc/proto_enums.h"
 #include "server/rpc/remote_predictor.h"
 #include "server/rpc/request_validation.h"
+#include "server/rpc/submission_failure.h"
 #include "server/rpc/submission_message.h"
 #include "server/rpc/suite_message.h"
 #include "server/suites/suite_run.h"
@@ -236,8 +237,7 @@ class RemoteSession {
   }
 
   void Fail(const std::string& reason) {
-    const absl::Status failed = state_.store->FailSubmission(submission_id_, reason, NowUnixMs());
-    (void)failed;  // already failed: nothing left to record
+    FailOrReport(*state_.store, submission_id_, reason, NowUnixMs());
     ProgressSnapshot snapshot;
     {
       std::lock_guard<std::mutex> lock(progress_mutex_);
@@ -406,8 +406,7 @@ grpc::Status HandleRemoteEvaluate(const ServerState& state, grpc::ServerContext&
   accepted.set_deadline_ms(state.options->remote_deadline_ms);
   if (!stream.Write(accepted_message)) {
     const std::string reason = "the client went away before the evaluation began";
-    const absl::Status failed = state.store->FailSubmission(*id, reason, NowUnixMs());
-    (void)failed;  // the submission stays failed either way
+    FailOrReport(*state.store, *id, reason, NowUnixMs());
     return grpc::Status(grpc::StatusCode::UNAVAILABLE, reason);
   }
 
