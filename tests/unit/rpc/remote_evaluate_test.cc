@@ -62,19 +62,22 @@ constexpr double kExpectedFde = 0.6;
 class RemoteEvaluateTest : public ::testing::Test {
  protected:
   void StartServer(int deadline_ms = 5000, int max_in_flight = 8) {
+    dir_ = UniqueTempPath("dir");
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
     id_scenes_ = Scenes("id-", kIdScenes);
     ood_scenes_ = Scenes("ood-", kOodScenes);
     const std::string id_cache =
-        WriteCache(UniqueTempPath("id.cache"), homogenize::Task::kMarginal, id_scenes_);
+        WriteCache(dir_ + "/id.cache", homogenize::Task::kMarginal, id_scenes_);
     const std::string ood_cache =
-        WriteCache(UniqueTempPath("ood.cache"), homogenize::Task::kMarginal, ood_scenes_);
-    const std::string config_path = UniqueTempPath("suites.json");
+        WriteCache(dir_ + "/ood.cache", homogenize::Task::kMarginal, ood_scenes_);
+    const std::string config_path = dir_ + "/suites.json";
     std::ofstream(config_path) << absl::StrCat(
         R"({"suites": [{"name": ")", kSuite, R"(", "task": "marginal", "horizon_steps": )", kFuture,
         R"(, "id": {"name": "a-val", "cache": ")", id_cache,
         R"("}, "ood": {"name": "b-val", "cache": ")", ood_cache,
         R"("}, "metric": "ood.minFDE6", "order": "asc", "metrics": ["minADE6", "minFDE6"]}]})");
-    const std::string db_path = UniqueTempPath("server.db");
+    const std::string db_path = dir_ + "/server.db";
     std::filesystem::remove(db_path);
     {
       absl::StatusOr<std::unique_ptr<store::Store>> store = store::Store::Open(db_path);
@@ -86,7 +89,7 @@ class RemoteEvaluateTest : public ::testing::Test {
     ServerOptions options;
     options.config_path = config_path;
     options.db_path = db_path;
-    options.data_dir = UniqueTempPath("data");
+    options.data_dir = dir_ + "/data";
     options.remote_deadline_ms = deadline_ms;
     options.remote_max_in_flight = max_in_flight;
     options.limits.max_per_day = 100;
@@ -151,6 +154,7 @@ class RemoteEvaluateTest : public ::testing::Test {
   std::vector<scene::Scene> id_scenes_;
   std::vector<scene::Scene> ood_scenes_;
   std::string token_;
+  std::string dir_;  // every file of the test (removed when the test ends: UniqueTempPath)
   std::unique_ptr<BenchmarkServer> server_;
   std::unique_ptr<trajbench::v1::Benchmark::Stub> stub_;
 };
