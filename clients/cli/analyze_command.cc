@@ -183,6 +183,13 @@ absl::StatusOr<nlohmann::json> RunNoise(const AnalyzeRequest& request,
                         {"20", std::sqrt(polar.RadialVariance(20))},
                         {"40", std::sqrt(polar.RadialVariance(40))}}}};
   }
+  const std::vector<double>& curve = estimate->epoch_mean_log_likelihood;
+  if (!curve.empty()) {
+    const std::size_t earlier = curve.size() > 10 ? curve.size() - 11 : 0;
+    out["convergence"] = {{"epochs", curve.size()},
+                          {"mean_ll_last_epoch", curve.back()},
+                          {"mean_ll_10_epochs_before", curve[earlier]}};
+  }
   out["afe"] = {
       {"mean", afe.mean}, {"lon", afe.longitudinal}, {"lat", afe.lateral}, {"p999", afe.p999}};
   out["outliers"] = CountsJson(extracted->extraction.counts);
@@ -199,6 +206,8 @@ absl::StatusOr<nlohmann::json> RunDegree(const AnalyzeRequest& request,
   const int max_degree = request.degree > 0 ? request.degree : 8;
   nlohmann::json aic = nlohmann::json::object();
   nlohmann::json bic = nlohmann::json::object();
+  // Mean log-likelihood per trajectory gained over the last 10 epochs, per degree (convergence).
+  nlohmann::json gain = nlohmann::json::object();
   std::optional<std::pair<int, double>> best_aic;
   std::optional<std::pair<int, double>> best_bic;
   PlotSeries aic_series{"AIC", {}};
@@ -213,6 +222,11 @@ absl::StatusOr<nlohmann::json> RunDegree(const AnalyzeRequest& request,
     const double b = analysis::Bic(*estimate);
     aic[std::to_string(degree)] = a;
     bic[std::to_string(degree)] = b;
+    const std::vector<double>& curve = estimate->epoch_mean_log_likelihood;
+    if (!curve.empty()) {
+      gain[std::to_string(degree)] =
+          curve.back() - curve[curve.size() > 10 ? curve.size() - 11 : 0];
+    }
     aic_series.points.emplace_back(degree, a);
     bic_series.points.emplace_back(degree, b);
     if (!best_aic || a > best_aic->second) best_aic = {degree, a};
@@ -231,6 +245,7 @@ absl::StatusOr<nlohmann::json> RunDegree(const AnalyzeRequest& request,
                         {"trajectories", extracted->extraction.trajectories.size()},
                         {"aic", aic},
                         {"bic", bic},
+                        {"mean_ll_gain_last_10_epochs", gain},
                         {"best_aic", best_aic ? best_aic->first : 0},
                         {"best_bic", best_bic ? best_bic->first : 0}};
 }
@@ -308,6 +323,7 @@ absl::StatusOr<nlohmann::json> RunComplexity(const AnalyzeRequest& request) {
                         {"skipped_unobserved", summary.skipped_unobserved},
                         {"lon", percentiles(lon)},
                         {"lat", percentiles(lat)},
+                        {"kalman_horizon_s", options.kalman_horizon},
                         {"kalman_difficulty", buckets},
                         {"kalman_thresholds_m",
                          {{"easy_max", options.easy_max}, {"medium_max", options.medium_max}}}};

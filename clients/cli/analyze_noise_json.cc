@@ -1,5 +1,6 @@
 #include "clients/cli/analyze_noise_json.h"
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -11,8 +12,14 @@
 namespace trajbench::cli {
 namespace {
 
+// A field and whether it must be >= 0.
+struct Field {
+  double* value;
+  bool non_negative;
+};
+
 absl::Status ReadFields(const nlohmann::json& block, const std::string& block_name,
-                        const std::map<std::string, double*>& fields) {
+                        const std::map<std::string, Field>& fields) {
   if (!block.is_object()) {
     return absl::InvalidArgumentError(
         absl::StrCat("noise JSON: ", block_name, " must be an object"));
@@ -27,7 +34,12 @@ absl::Status ReadFields(const nlohmann::json& block, const std::string& block_na
       return absl::InvalidArgumentError(
           absl::StrCat("noise JSON: ", block_name, ".", key, " must be a number"));
     }
-    *field->second = value.get<double>();
+    const double number = value.get<double>();
+    if (field->second.non_negative && number < 0) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("noise JSON: ", block_name, ".", key, " is ", number, "; must be >= 0"));
+    }
+    *field->second.value = number;
   }
   return absl::OkStatus();
 }
@@ -54,20 +66,26 @@ absl::StatusOr<synthetic::SyntheticNoise> ParseNoiseJson(
   for (const auto& [key, value] : parsed.items()) {
     absl::Status status;
     if (key == "ego") {
-      status =
-          ReadFields(value, "ego",
-                     {{"sigma_diag", &noise.ego.sigma_diag}, {"sigma_cov", &noise.ego.sigma_cov}});
+      status = ReadFields(value, "ego",
+                          {{"sigma_diag", {&noise.ego.sigma_diag, true}},
+                           {"sigma_cov", {&noise.ego.sigma_cov, false}}});
     } else if (key == "non_ego") {
       status = ReadFields(value, "non_ego",
-                          {{"sigma_psi", &noise.non_ego.sigma_psi},
-                           {"b0", &noise.non_ego.b0},
-                           {"b1", &noise.non_ego.b1},
-                           {"b2", &noise.non_ego.b2},
-                           {"sigma_c", &noise.non_ego.sigma_c}});
+                          {{"sigma_psi", {&noise.non_ego.sigma_psi, true}},
+                           {"b0", {&noise.non_ego.b0, true}},
+                           {"b1", {&noise.non_ego.b1, true}},
+                           {"b2", {&noise.non_ego.b2, true}},
+                           {"sigma_c", {&noise.non_ego.sigma_c, true}}});
     } else {
       status = absl::InvalidArgumentError(absl::StrCat("noise JSON: unknown block ", key));
     }
     if (!status.ok()) return status;
+  }
+  const double ego_variance = noise.ego.sigma_diag * noise.ego.sigma_diag;
+  if (std::abs(noise.ego.sigma_cov) > ego_variance) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "noise JSON: ego.sigma_cov ", noise.ego.sigma_cov, " exceeds ego.sigma_diag^2 = ",
+        ego_variance, " (the covariance would not be positive semi-definite)"));
   }
   return noise;
 }

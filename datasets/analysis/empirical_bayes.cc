@@ -84,14 +84,19 @@ absl::StatusOr<EmpiricalBayesEstimate> EstimateEmpiricalBayes(
   Eigen::VectorXd first_moment = Eigen::VectorXd::Zero(size);
   Eigen::VectorXd second_moment = Eigen::VectorXd::Zero(size);
   long long step = 0;
+  std::vector<double> epoch_mean_log_likelihood;
+  epoch_mean_log_likelihood.reserve(options.epochs);
   for (int epoch = 0; epoch < options.epochs; ++epoch) {
     std::shuffle(order.begin(), order.end(), rng);
+    double epoch_log_likelihood = 0.0;
     for (int begin = 0; begin < count; begin += batch_size) {
       const int end = std::min(begin + batch_size, count);
       Type2Model model(parameters);
       bool finite = true;
       for (int k = begin; k < end; ++k) {
-        finite = finite && std::isfinite(model.LogLikelihood(trajectories[order[k]], true));
+        const double log_likelihood = model.LogLikelihood(trajectories[order[k]], true);
+        finite = finite && std::isfinite(log_likelihood);
+        epoch_log_likelihood += log_likelihood;
       }
       const Eigen::VectorXd gradient = model.TakeGradient(1.0 / (end - begin));
       if (!finite || !gradient.allFinite()) {
@@ -108,11 +113,13 @@ absl::StatusOr<EmpiricalBayesEstimate> EstimateEmpiricalBayes(
           options.learning_rate * (first_moment.array() / first_correction) /
           ((second_moment.array() / second_correction).sqrt() + options.epsilon);
     }
+    epoch_mean_log_likelihood.push_back(epoch_log_likelihood / count);
     if (progress) progress(epoch + 1, options.epochs);
   }
   EmpiricalBayesEstimate estimate;
   estimate.parameters = parameters;
   estimate.trajectories = count;
+  estimate.epoch_mean_log_likelihood = std::move(epoch_mean_log_likelihood);
   Type2Model model(parameters);
   double steps = 0.0;
   for (const PreparedTrajectory& trajectory : trajectories) {

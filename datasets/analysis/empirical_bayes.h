@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <span>
+#include <vector>
 
 #include "absl/status/statusor.h"
 #include "datasets/analysis/type2_likelihood.h"
@@ -42,6 +43,9 @@ struct EmpiricalBayesEstimate {
   double log_likelihood = 0.0;  // summed over all trajectories at the estimate
   int trajectories = 0;
   double mean_steps = 0.0;  // T of the BIC
+  // Per epoch, the mean log-likelihood per trajectory over its mini-batches (each batch at the
+  // parameters before its step): a flat tail shows convergence.
+  std::vector<double> epoch_mean_log_likelihood;
 };
 
 // The least-squares start point described above. InvalidArgument when a trajectory has fewer

@@ -15,6 +15,8 @@ std::string DifficultyName(Difficulty difficulty) {
       return "medium";
     case Difficulty::kHard:
       return "hard";
+    case Difficulty::kUnrated:
+      return "unrated";
   }
   return "easy";
 }
@@ -60,10 +62,16 @@ absl::Status AddTaskComplexity(const scene::RawScene& raw, const ComplexityOptio
   if (!valid.ok()) return valid;
   const int current = raw.current_step;
   const double t0 = raw.timestamps_seconds[current];
-  int end = -1;
-  for (int t = current; t < static_cast<int>(raw.timestamps_seconds.size()); ++t) {
-    if (std::abs(raw.timestamps_seconds[t] - t0 - options.horizon) < 0.025) end = t;
-  }
+  // The step at t0 + horizon (within a quarter of the 10-Hz period), -1 if the scene ends before.
+  auto step_after = [&](double horizon) {
+    int found = -1;
+    for (int t = current; t < static_cast<int>(raw.timestamps_seconds.size()); ++t) {
+      if (std::abs(raw.timestamps_seconds[t] - t0 - horizon) < 0.025) found = t;
+    }
+    return found;
+  };
+  const int end = step_after(options.horizon);
+  const int kalman_end = step_after(options.kalman_horizon);
   for (const int index : scene::ScoredTrackIndices(raw)) {
     const scene::RawTrack& track = raw.tracks[index];
     if (end < 0 || !track.states[current].valid || !track.states[end].valid) {
@@ -92,10 +100,16 @@ absl::Status AddTaskComplexity(const scene::RawScene& raw, const ComplexityOptio
       times.push_back(raw.timestamps_seconds[t]);
       positions.emplace_back(track.states[t].x, track.states[t].y);
     }
-    agent.kalman_error =
-        (ConstantVelocityKalmanForecast(times, positions, raw.timestamps_seconds[end], options) -
-         finish)
-            .norm();
+    if (kalman_end < 0 || !track.states[kalman_end].valid) {
+      agent.difficulty = Difficulty::kUnrated;
+      summary.agents.push_back(std::move(agent));
+      continue;
+    }
+    const Eigen::Vector2d kalman_target(track.states[kalman_end].x, track.states[kalman_end].y);
+    agent.kalman_error = (ConstantVelocityKalmanForecast(
+                              times, positions, raw.timestamps_seconds[kalman_end], options) -
+                          kalman_target)
+                             .norm();
     agent.difficulty = agent.kalman_error < options.easy_max     ? Difficulty::kEasy
                        : agent.kalman_error < options.medium_max ? Difficulty::kMedium
                                                                  : Difficulty::kHard;

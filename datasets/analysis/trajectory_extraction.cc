@@ -113,12 +113,20 @@ absl::Status ExtractTrack(const scene::RawScene& raw, int track_index,
   agent.dataset = raw.dataset;
   agent.type = is_ego ? scene::AgentType::kVehicle : track.type;
   agent.is_ego = is_ego;
-  const absl::StatusOr<poly::OutlierVerdict> verdict = poly::ClassifyTrajectory(
-      observations, agent, static_cast<std::size_t>(start), options.duration, options.filter);
+  // The static check is ours (see the header): poly's summed-path criterion is reduced to
+  // zero-length segments, which also have zero displacement.
+  poly::OutlierFilterOptions filter = options.filter;
+  filter.static_max_length = 0.0;
+  absl::StatusOr<poly::OutlierVerdict> verdict = poly::ClassifyTrajectory(
+      observations, agent, static_cast<std::size_t>(start), options.duration, filter);
   if (!verdict.ok()) {
     return absl::Status(verdict.status().code(),
                         absl::StrCat("scene ", raw.scenario_id, " track ", track.native_id, ": ",
                                      std::string(verdict.status().message())));
+  }
+  if (verdict->reason != poly::OutlierReason::kTiming &&
+      (positions[end - 1] - positions[start]).norm() <= options.filter.static_max_length) {
+    verdict->reason = poly::OutlierReason::kStatic;
   }
   CountVerdict(verdict->reason, counts);
   if (verdict->reason != poly::OutlierReason::kNone) return absl::OkStatus();

@@ -1,8 +1,16 @@
 // Trajectory extraction for the empirical Bayes analysis (thesis 3.5 and 3.6.1) from raw scenes:
 // per agent class and target duration T', one seeded random segment of the nominal T' / dt + 1
 // samples per track (A2 / WO rule), then the outlier checks of poly/outlier_filter.h (timing
-// window [T' - 0.5, T' + 0.5), static length <= 0.5 m, RTS-smoother deviation and longitudinal
-// acceleration), counted per reason as in the thesis' outlier table.
+// window [T' - 0.5, T' + 0.5), static, RTS-smoother deviation and longitudinal acceleration),
+// counted per reason as in the thesis' outlier table, in that order of precedence.
+//
+// Static (thesis 3.5.1: "spatial length <= 0.5 m"): the start-to-end displacement of the segment,
+// |z_end - z_start| <= filter.static_max_length. The thesis does not define the length further;
+// the summed distance between consecutive observations would grow with the observation noise
+// (a parked car observed with sigma = 5 cm at 10 Hz adds about 9 cm per step, 4 m over 5 s), so
+// no noisy track would ever be static, while the thesis finds 20-25 % static ego tracks. The
+// displacement is also what the thesis' released analysis code measures (noted in
+// poly/outlier_filter.h).
 //
 // Segment choice: the start step is uniform over the steps from which the whole segment lies in
 // the track's observed span (first to last valid step). The random stream of a track is seeded

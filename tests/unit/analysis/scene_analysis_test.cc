@@ -92,6 +92,49 @@ TEST(TrajectoryExtraction, CountsEachReasonOnce) {
   EXPECT_TRUE(ego.trajectories.front().ego_positions.empty());
 }
 
+// Alternating +-3 cm in both axes, as a noisy detector would jitter: each step moves
+// |(0.06, 0.06)| = 0.085 m, so the summed path of 50 steps is 4.2 m whatever the motion.
+void AddJitter(scene::RawTrack& track) {
+  for (int t = 0; t < kSteps; ++t) {
+    const double sign = t % 2 == 0 ? 1.0 : -1.0;
+    track.states[t].x += 0.03 * sign;
+    track.states[t].y += 0.03 * sign;
+  }
+}
+
+TEST(TrajectoryExtraction, StaticIsStartToEndDisplacementNotNoisyPathLength) {
+  scene::RawScene raw = BaseScene();
+  // Parked with jitter: a 50-step segment starts and ends on the same jitter sign, so its
+  // displacement is 0 <= 0.5 m (static); its summed path is 4.2 m (not static by path length).
+  scene::RawTrack parked = StraightTrack("parked", scene::AgentType::kVehicle, 5.0, -8.0, 0.0);
+  AddJitter(parked);
+  raw.tracks.push_back(parked);
+  // A walker covering 0.6 m in 5 s (0.12 m/s) with the same jitter: displacement 0.6 m > 0.5 m.
+  scene::RawTrack walker = StraightTrack("walker", scene::AgentType::kPedestrian, 0.0, 5.0, 0.12);
+  AddJitter(walker);
+  raw.tracks.push_back(walker);
+  // A walker covering 0.4 m: static.
+  scene::RawTrack slow = StraightTrack("slow", scene::AgentType::kPedestrian, 0.0, 9.0, 0.08);
+  AddJitter(slow);
+  raw.tracks.push_back(slow);
+
+  ExtractionOptions options;
+  options.duration = 5.0;
+  options.analysis_class = AnalysisClass::kVehicle;
+  Extraction vehicles;
+  ASSERT_TRUE(ExtractTrajectories(raw, options, vehicles).ok());
+  EXPECT_EQ(vehicles.counts.static_tracks, 1);
+  EXPECT_EQ(vehicles.counts.kept, 0);
+  options.analysis_class = AnalysisClass::kPedestrian;
+  Extraction pedestrians;
+  ASSERT_TRUE(ExtractTrajectories(raw, options, pedestrians).ok());
+  EXPECT_EQ(pedestrians.counts.static_tracks, 1);
+  EXPECT_EQ(pedestrians.counts.kept, 1);
+  ASSERT_EQ(pedestrians.trajectories.size(), 1u);
+  const AnalysisTrajectory& kept = pedestrians.trajectories.front();
+  EXPECT_NEAR((kept.positions.back() - kept.positions.front()).norm(), 0.6, 1e-9);
+}
+
 TEST(TaskComplexity, ConstantVelocityIsOneZeroAndEasy) {
   scene::RawScene raw = BaseScene();
   scene::RawTrack target = StraightTrack("target", scene::AgentType::kVehicle, 0.0, 5.0, 10.0);
@@ -103,6 +146,24 @@ TEST(TaskComplexity, ConstantVelocityIsOneZeroAndEasy) {
   drifting.a2_category = scene::A2TrackCategory::kScoredTrack;
   for (int t = 50; t < kSteps; ++t) drifting.states[t].y += 2.0 * std::min(1.0, (t - 49) / 41.0);
   raw.tracks.push_back(drifting);
+  // Kalman difficulty at t0 + 6 s (step 109; t0 = step 49): a target at 12 m/s that stops at t0
+  // is forecast 12 m/s * 6 s = 72 m too far (hard, >= 60 m); one that slows from 10 to 4 m/s at
+  // t0 is 6 m/s * 6 s = 36 m off (medium, in [30, 60) m).
+  scene::RawTrack stopping = StraightTrack("stop", scene::AgentType::kVehicle, 0.0, 15.0, 12.0);
+  stopping.a2_category = scene::A2TrackCategory::kScoredTrack;
+  for (int t = 50; t < kSteps; ++t) stopping.states[t].x = stopping.states[49].x;
+  raw.tracks.push_back(stopping);
+  scene::RawTrack slowing = StraightTrack("slow-down", scene::AgentType::kVehicle, 0.0, 25.0, 10.0);
+  slowing.a2_category = scene::A2TrackCategory::kScoredTrack;
+  for (int t = 50; t < kSteps; ++t) {
+    slowing.states[t].x = slowing.states[49].x + 4.0 * kDt * (t - 49);
+  }
+  raw.tracks.push_back(slowing);
+  // Observed 4.1 s ahead (step 90) but not 6 s ahead: unrated.
+  scene::RawTrack leaving =
+      StraightTrack("leave", scene::AgentType::kVehicle, 0.0, 35.0, 10.0, 0, 95);
+  leaving.a2_category = scene::A2TrackCategory::kScoredTrack;
+  raw.tracks.push_back(leaving);
   // A slow scored agent is skipped.
   scene::RawTrack slow = StraightTrack("slow", scene::AgentType::kPedestrian, 0.0, 9.0, 0.5);
   slow.a2_category = scene::A2TrackCategory::kScoredTrack;
@@ -110,7 +171,7 @@ TEST(TaskComplexity, ConstantVelocityIsOneZeroAndEasy) {
 
   ComplexitySummary summary;
   ASSERT_TRUE(AddTaskComplexity(raw, ComplexityOptions{}, summary).ok());
-  ASSERT_EQ(summary.agents.size(), 2u);
+  ASSERT_EQ(summary.agents.size(), 5u);
   EXPECT_EQ(summary.skipped_slow, 1);
   EXPECT_NEAR(summary.agents[0].normalized_deviation.x(), 1.0, 1e-9);
   EXPECT_NEAR(summary.agents[0].normalized_deviation.y(), 0.0, 1e-9);
@@ -120,8 +181,15 @@ TEST(TaskComplexity, ConstantVelocityIsOneZeroAndEasy) {
   EXPECT_EQ(summary.agents[0].difficulty, Difficulty::kEasy);
   EXPECT_NEAR(summary.agents[1].normalized_deviation.x(), 1.0, 1e-9);
   EXPECT_NEAR(summary.agents[1].normalized_deviation.y(), 2.0 / 41.0, 1e-9);
-  // Its forecast misses the 2 m drift: the error is about 2 m.
+  // Its forecast misses the 2 m drift (reached at 4.1 s, kept to 6 s): about 2 m, easy.
   EXPECT_NEAR(summary.agents[1].kalman_error, 2.0, 0.05);
+  EXPECT_EQ(summary.agents[1].difficulty, Difficulty::kEasy);
+  EXPECT_NEAR(summary.agents[2].kalman_error, 72.0, 0.5);
+  EXPECT_EQ(summary.agents[2].difficulty, Difficulty::kHard);
+  EXPECT_NEAR(summary.agents[3].kalman_error, 36.0, 0.5);
+  EXPECT_EQ(summary.agents[3].difficulty, Difficulty::kMedium);
+  EXPECT_EQ(summary.agents[4].difficulty, Difficulty::kUnrated);
+  EXPECT_EQ(summary.agents[4].kalman_error, -1.0);
 }
 
 }  // namespace
