@@ -8,10 +8,8 @@
 // ShiftingPredictor: for every output agent and each of request.num_modes modes, the truth
 // position of step j shifted by offset(scene id, j) metres in +y, heading 0, equal
 // probabilities; fails the scenes named in `failures` with their status.
-// UniqueTempPath(name): a path in the test temp directory that no other test (ctest runs them in
-// parallel processes) and no other run uses: suite, test name and process id in the file name.
-// Whatever the test creates at that path (file or directory, and a database's -wal / -shm) is
-// removed when the test ends, after its fixture is gone (a listener registered at the first call).
+// UniqueTempPath(name): tests/unit/testing/unique_test_path.h (unique per test and process,
+// removed when the test ends).
 #ifndef TRAJBENCH_TESTS_UNIT_EVAL_EVAL_FIXTURES_H_
 #define TRAJBENCH_TESTS_UNIT_EVAL_EVAL_FIXTURES_H_
 
@@ -19,10 +17,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <functional>
 #include <map>
-#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,49 +27,12 @@
 #include "datasets/cache/scene_cache_writer.h"
 #include "datasets/homogenize/task.h"
 #include "server/predictor/predictor.h"
+#include "tests/unit/testing/unique_test_path.h"
 
 namespace trajbench::eval::testing {
 
-// Removes, when each test ends, the paths the test asked UniqueTempPath for.
-class TempPathRemover : public ::testing::EmptyTestEventListener {
- public:
-  static TempPathRemover& Instance() {
-    static TempPathRemover* const remover = [] {
-      auto* created = new TempPathRemover;
-      ::testing::UnitTest::GetInstance()->listeners().Append(created);
-      return created;
-    }();
-    return *remover;
-  }
-  void Add(const std::string& path) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    paths_.push_back(path);
-  }
-  void OnTestEnd(const ::testing::TestInfo&) override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (const std::string& path : paths_) {
-      for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
-        std::error_code ignored;
-        std::filesystem::remove_all(path + suffix, ignored);
-      }
-    }
-    paths_.clear();
-  }
-
- private:
-  std::mutex mutex_;
-  std::vector<std::string> paths_;
-};
-
 inline std::string UniqueTempPath(const std::string& name) {
-  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string stem = test == nullptr ? std::string("none")
-                                     : absl::StrCat(test->test_suite_name(), "_", test->name());
-  std::replace(stem.begin(), stem.end(), '/', '_');
-  const std::string path =
-      absl::StrCat(::testing::TempDir(), "/", stem, "_", ::getpid(), "_", name);
-  if (test != nullptr) TempPathRemover::Instance().Add(path);
-  return path;
+  return trajbench::test_paths::UniqueTestPath(name);
 }
 
 inline constexpr int kHistory = 5;

@@ -1,10 +1,8 @@
 // Test helpers for the store: unique database paths, a store with one suite and one user, and
 // results with a given number of metric rows.
 //
-// UniqueDbPath(name): a path in the test temp directory that no other test (ctest runs them in
-// parallel processes) and no other run uses: suite, test name and process id in the file name.
-// The database file and its -wal / -shm companions are removed when the test ends (a listener
-// registered at the first call), so that the temp directory does not fill up.
+// UniqueDbPath(name): a fresh database path unique per test and process; the database and its
+// -wal / -shm files are removed when the test ends (tests/unit/testing/unique_test_path.h).
 // ResultsWithMetrics(n): n "ood" rows named "m0".."m<n-1>" with value i, one split, one scene.
 #ifndef TRAJBENCH_TESTS_UNIT_STORE_STORE_FIXTURES_H_
 #define TRAJBENCH_TESTS_UNIT_STORE_STORE_FIXTURES_H_
@@ -13,55 +11,17 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <mutex>
 #include <string>
-#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "server/store/store.h"
+#include "tests/unit/testing/unique_test_path.h"
 
 namespace trajbench::store::testing {
 
-inline void RemoveDatabaseFiles(const std::string& path) {
-  for (const char* suffix : {"", "-wal", "-shm"}) std::remove(absl::StrCat(path, suffix).c_str());
-}
-
-// Removes, at the end of every test, the databases the test asked UniqueDbPath for.
-class DatabaseRemover : public ::testing::EmptyTestEventListener {
- public:
-  static DatabaseRemover& Instance() {
-    static DatabaseRemover* const remover = [] {
-      auto* created = new DatabaseRemover;
-      ::testing::UnitTest::GetInstance()->listeners().Append(created);
-      return created;
-    }();
-    return *remover;
-  }
-  void Add(const std::string& path) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    paths_.push_back(path);
-  }
-  void OnTestEnd(const ::testing::TestInfo&) override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (const std::string& path : paths_) RemoveDatabaseFiles(path);
-    paths_.clear();
-  }
-
- private:
-  std::mutex mutex_;
-  std::vector<std::string> paths_;
-};
-
 inline std::string UniqueDbPath(const std::string& name) {
-  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string stem = test == nullptr ? std::string("none")
-                                     : absl::StrCat(test->test_suite_name(), "_", test->name());
-  std::replace(stem.begin(), stem.end(), '/', '_');
-  const std::string path =
-      absl::StrCat(::testing::TempDir(), "/", stem, "_", ::getpid(), "_", name);
-  RemoveDatabaseFiles(path);
-  DatabaseRemover::Instance().Add(path);
+  const std::string path = trajbench::test_paths::UniqueTestPath(name);
+  trajbench::test_paths::TestPathRemover::RemoveWithCompanions(path);  // a stale earlier run's
   return path;
 }
 
