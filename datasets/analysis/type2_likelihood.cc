@@ -112,7 +112,9 @@ Type2Model::Type2Model(const Type2Parameters& parameters)
   m_.resize(latent, latent);
   factor_m_.resize(latent, latent);
   b_.resize(latent, latent);
-  b_cholesky_ = Eigen::LLT<Eigen::MatrixXd>(latent);
+  // Sizes the factorisation's storage; computing it (of the identity) also sets its state, which
+  // a size-only LLT leaves undefined for the assignment to read.
+  b_cholesky_.compute(Eigen::MatrixXd::Identity(latent, latent));
   factor_solved_.resize(latent, latent);
   posterior_.resize(latent, latent);
   latent_step_.resize(latent, latent);
